@@ -98,6 +98,17 @@ eom::Environment read_environment(const CaseFile& cf) {
   if (auto s = cf.quantity_list("environment", "wind_shear_ned", Dimension::inverse_time, 3)) {
     env.wind.shear_ned_per_m = Eigen::Vector3d((*s)[0], (*s)[1], (*s)[2]);
   }
+  if (auto a = cf.text("environment", "atmosphere")) {
+    if (*a == "us1976") {
+      env.atmosphere = environment::AtmosphereModel::us1976;
+    } else if (*a == "sim06") {
+      env.atmosphere = environment::AtmosphereModel::sim06;
+    } else {
+      for (const auto* e : cf.all("environment", "atmosphere")) {
+        cf.fail(*e, "\"" + *a + "\" is not one of us1976, sim06");
+      }
+    }
+  }
   return env;
 }
 

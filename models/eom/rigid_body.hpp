@@ -37,6 +37,7 @@ inline constexpr double kRho0_kg_m3 = 1.225;
 
 struct Environment {
   environment::WindModel wind;
+  environment::AtmosphereModel atmosphere = environment::AtmosphereModel::us1976;
 };
 
 // Everything derived from the state on the way to the derivatives, kept so output rows are the
@@ -97,7 +98,7 @@ void flight_condition(const Environment& env, double t, std::span<const T> y, Sn
   const Vec3<T> omega_ned_eci_ned = c_ned_eci * omega_earth_eci + transport_ned;
   fc.omega_body_wrt_ned_rad_s = fc.omega_body_wrt_eci_rad_s - s.c_body_ned * omega_ned_eci_ned;
 
-  s.atmosphere = environment::us1976(h);
+  s.atmosphere = environment::atmosphere(env.atmosphere, h);
   s.wind_ned = environment::wind_ned(env.wind, h);
   auto& air = fc.air;
   air.velocity_body_m_s = s.c_body_ned * (s.v_rel_ned - s.wind_ned);

@@ -93,10 +93,31 @@ TEST(Atmosphere, IsothermalContinuationAbove86km) {
 TEST(Atmosphere, HoldsSim06TemperatureAboveTheTop) {
   // Atmos_17_TwoStageRocketToOrbit/Atmos_17_sim_06.csv, t = 99.9 s, 357630.0025 ft (109 km):
   // 336.5 degR. sim_06 holds a rounded 336.5 degR (186.9444 K) against 186.946 K from the layers.
-  // Its pressure is not compared: sim_06 uses a different isothermal scale height (ours is 4 %
-  // lower at 109 km and 26 % at 234 km, where the dynamic pressure is far below 1 Pa).
+  // Its pressure there is 5 % above ours (tests/rocket compares the sim06 model with its columns).
   const AtmosphereState<double> s = us1976(357630.00251732394 * ft);
   EXPECT_LT(relative_error(s.temperature_K / units::rankine, 336.5), 2e-5);
+  const auto s6 = atmosphere(AtmosphereModel::sim06, 357630.00251732394 * ft);
+  EXPECT_NEAR(s6.temperature_K / units::rankine, 336.5, 1e-10);
+}
+
+// sim06 is US 1976 with its own constants: within 0.17 % of it below 71 km, then up to 1.5 %
+// above it to 84.852 km and growing to 36 % at 226 km; the temperature reaches 336.5 degR at the
+// top and the density follows the gas law with the same R.
+TEST(Atmosphere, Sim06VariantStaysCloseBelow71KmAndRisesAbove) {
+  for (double z = 0.0; z < 71000.0; z += 250.0) {
+    const auto a = us1976(z), b = atmosphere(AtmosphereModel::sim06, z);
+    ASSERT_LT(relative_error(b.pressure_Pa, a.pressure_Pa), 1.7e-3) << z;
+    ASSERT_EQ(b.temperature_K, a.temperature_K) << z;
+  }
+  const double top_z = geometric_from_geopotential(c::top_geopotential_m);
+  const auto below = atmosphere(AtmosphereModel::sim06, top_z - 1e-3);
+  EXPECT_NEAR(below.temperature_K, 336.5 * units::rankine, 1e-5);
+  EXPECT_GT(below.pressure_Pa / us1976(top_z - 1e-3).pressure_Pa, 1.01);
+  const auto high = atmosphere(AtmosphereModel::sim06, 234e3);
+  EXPECT_GT(high.pressure_Pa / us1976(234e3).pressure_Pa, 1.3);
+  EXPECT_LT(
+      relative_error(high.density_kg_m3, high.pressure_Pa / (c::gas_constant * high.temperature_K)),
+      1e-14);
 }
 
 TEST(Atmosphere, BelowSeaLevelContinuesTheFirstLayer) {
@@ -109,19 +130,21 @@ TEST(Atmosphere, BelowSeaLevelContinuesTheFirstLayer) {
 TEST(Atmosphere, AutoDiffMatchesFiniteDifferences) {
   for (double z : {-50.0, 5000.0, 15000.0, 25000.0, 40000.0, 49000.0, 60000.0, 80000.0, 150000.0}) {
     SCOPED_TRACE(z);
-    const AtmosphereState<AD> s = us1976(AD(z, 1, 0));
-    const double dz = 0.01;
-    const AtmosphereState<double> p = us1976(z + dz);
-    const AtmosphereState<double> m = us1976(z - dz);
-    const double scale_t = 1e-9, rel = 1e-7;
-    EXPECT_NEAR(s.temperature_K.derivatives()(0), (p.temperature_K - m.temperature_K) / (2 * dz),
-                scale_t);
-    const double dp = (p.pressure_Pa - m.pressure_Pa) / (2 * dz);
-    EXPECT_NEAR(s.pressure_Pa.derivatives()(0), dp, rel * std::abs(dp));
-    const double drho = (p.density_kg_m3 - m.density_kg_m3) / (2 * dz);
-    EXPECT_NEAR(s.density_kg_m3.derivatives()(0), drho, rel * std::abs(drho));
-    const double da = (p.speed_of_sound_m_s - m.speed_of_sound_m_s) / (2 * dz);
-    EXPECT_NEAR(s.speed_of_sound_m_s.derivatives()(0), da, 1e-9);
+    for (auto model : {AtmosphereModel::us1976, AtmosphereModel::sim06}) {
+      const AtmosphereState<AD> s = atmosphere(model, AD(z, 1, 0));
+      const double dz = 0.01;
+      const AtmosphereState<double> p = atmosphere(model, z + dz);
+      const AtmosphereState<double> m = atmosphere(model, z - dz);
+      const double scale_t = 1e-9, rel = 1e-7;
+      EXPECT_NEAR(s.temperature_K.derivatives()(0), (p.temperature_K - m.temperature_K) / (2 * dz),
+                  scale_t);
+      const double dp = (p.pressure_Pa - m.pressure_Pa) / (2 * dz);
+      EXPECT_NEAR(s.pressure_Pa.derivatives()(0), dp, rel * std::abs(dp));
+      const double drho = (p.density_kg_m3 - m.density_kg_m3) / (2 * dz);
+      EXPECT_NEAR(s.density_kg_m3.derivatives()(0), drho, rel * std::abs(drho));
+      const double da = (p.speed_of_sound_m_s - m.speed_of_sound_m_s) / (2 * dz);
+      EXPECT_NEAR(s.speed_of_sound_m_s.derivatives()(0), da, 1e-9);
+    }
   }
 }
 
