@@ -2,7 +2,8 @@
 // Six-degree-of-freedom equations of motion of a rigid body over the rotating WGS-84 Earth.
 //
 // State (SI), in this order:
-//   r      ECI position of the CM                         [0..2]   m
+//   r      ECI position of the body point that is the CM at the initial vehicle states
+//                                                          [0..2]   m
 //   v      ECI (inertial) velocity of the CM               [3..5]   m/s
 //   q      attitude of the body relative to ECI, scalar 1st [6..9]
 //   omega  body rate relative to ECI, body axes            [10..12] rad/s
@@ -11,6 +12,15 @@
 // Translation is integrated in ECI, where Newton's law needs no apparent forces; rotation in
 // body axes with the full inertia tensor. ECI coincides with ECEF at t = 0 and ECEF turns by
 // omega_earth * t about z (no precession or nutation), as the NASA reference data do.
+//
+// For every vehicle but the rocket that body point is the CM. A rocket's CM moves forward
+// through its body as it burns and jumps forward when it stages; the vehicle reports where
+// (Vehicle::cm_shift_body_m, d below). The position of the CM is then r + C' d, which is what
+// gravity, the atmosphere and the position output use, and v is the velocity of the body point
+// at the CM, with m v' = F. That point moves as v = r' + C' (w x d), so r' = v - C' (w x d), and
+// the CM itself at v + C' d' (d' its velocity through the body). Staging moves d, so the CM
+// jumps forward without any state jumping. What this leaves out is in
+// models/vehicles/twostage.md.
 #include <cmath>
 #include <cstddef>
 #include <span>
@@ -44,7 +54,9 @@ struct Environment {
 // very quantities the equations used.
 template <class T>
 struct Snapshot {
-  Vec3<T> r_eci, v_eci, r_ecef, v_rel_ned;
+  Vec3<T> r_eci, r_ecef;     // the CM
+  Vec3<T> v_eci, v_rel_ned;  // the body point at the CM
+  Vec3<T> cm_shift_body;     // the CM relative to the position state's body point (rockets)
   Mat3<T> c_body_eci, c_ecef_eci, c_ned_ecef, c_body_ned;
   Vec3<T> gravitation_eci;
   environment::AtmosphereState<T> atmosphere;
@@ -60,23 +72,29 @@ Vec3<T> vec3_at(std::span<const T> y, std::size_t i) {
 
 // Fills the flight condition (everything a vehicle may use) from the state.
 template <class T>
-void flight_condition(const Environment& env, double t, std::span<const T> y, Snapshot<T>& s) {
+void flight_condition(const Environment& env, const models::Vehicle& vehicle, double t,
+                      std::span<const T> y, Snapshot<T>& s) {
   using std::asin;
   using std::atan2;
   using std::sqrt;
   using std::tan;
 
-  s.r_eci = vec3_at(y, kPosition);
-  s.v_eci = vec3_at(y, kVelocity);
+  auto& fc = s.condition;
+  fc.t_s = t;
+  fc.vehicle_states = y.subspan(kRigidBodyStates, vehicle.num_vehicle_states());
   Vec4<T> q(y[kQuaternion], y[kQuaternion + 1], y[kQuaternion + 2], y[kQuaternion + 3]);
   // The ODE methods let |q| drift slightly; the attitude they mean is the normalised one.
   q /= q.norm();
   s.c_body_eci = dcm_from_quaternion(q);
+  s.r_eci = vec3_at(y, kPosition);
+  if (vehicle.cm_moves_in_body()) {
+    s.cm_shift_body = vehicle.cm_shift_body_m(fc.vehicle_states);
+    s.r_eci += s.c_body_eci.transpose() * s.cm_shift_body;
+  }
+  s.v_eci = vec3_at(y, kVelocity);
   s.c_ecef_eci = ecef_from_eci(T(t));
   s.r_ecef = s.c_ecef_eci * s.r_eci;
 
-  auto& fc = s.condition;
-  fc.t_s = t;
   fc.position = geodetic_from_ecef(s.r_ecef);
   const T& lat = fc.position.latitude_rad;
   const T& h = fc.position.altitude_m;
@@ -130,9 +148,8 @@ void flight_condition(const Environment& env, double t, std::span<const T> y, Sn
 template <class T>
 void derivatives(const Environment& env, const models::Vehicle& vehicle, double t,
                  std::span<const T> y, std::span<T> ydot, Snapshot<T>& s) {
-  flight_condition(env, t, y, s);
+  flight_condition(env, vehicle, t, y, s);
   const std::size_t nv = vehicle.num_vehicle_states();
-  s.condition.vehicle_states = y.subspan(kRigidBodyStates, nv);
   s.loads = models::VehicleLoads<T>{};
   s.loads.vehicle_state_rates = ydot.subspan(kRigidBodyStates, nv);
   vehicle.loads(s.condition, s.loads);
@@ -147,8 +164,10 @@ void derivatives(const Environment& env, const models::Vehicle& vehicle, double 
   const Vec4<T> qdot = quaternion_derivative(q, w);
   const Vec3<T> wdot = L.inertia_kg_m2.inverse() * (moment_body - w.cross(L.inertia_kg_m2 * w));
 
+  Vec3<T> r_dot = s.v_eci;
+  if (vehicle.cm_moves_in_body()) r_dot -= s.c_body_eci.transpose() * w.cross(s.cm_shift_body);
   for (int i = 0; i < 3; ++i) {
-    ydot[kPosition + i] = s.v_eci[i];
+    ydot[kPosition + i] = r_dot[i];
     ydot[kVelocity + i] = accel_eci[i];
     ydot[kOmega + i] = wdot[i];
   }

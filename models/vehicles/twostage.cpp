@@ -84,6 +84,9 @@ TwoStageRocket::TwoStageRocket(const TwoStageConfig& c)
     throw std::runtime_error(prop_.path() + ": a firing stage has no propellant flow");
   }
 
+  const std::vector<double> x0 = initial_vehicle_states();
+  initial_cm_from_nose_m_ = mrc_from_nose_m(x0) - mass_properties(x0).cm_wrt_mrc_m.x();
+
   // The model interpolates linearly in fuel used, so its end points give the exact slope.
   for (int stage = 0; stage < 2; ++stage) {
     std::array<double, ts::kStateCount> empty{}, full{};
@@ -94,6 +97,31 @@ TwoStageRocket::TwoStageRocket(const TwoStageConfig& c)
         capacity_kg_[stage];
   }
 }
+
+template <class T>
+Vec3<T> TwoStageRocket::cm_shift(std::span<const T> x) const {
+  const T& ref = x[ts::kStage1FuelUsed];
+  auto shift = [&](std::vector<T>& v) {
+    inertia_ports_.staged.set_si(v, constant_like(on(value_of(x[ts::kStaged])) ? 1.0 : 0.0, ref));
+    inertia_ports_.stage1_fuel_used.set_si(v, x[ts::kStage1FuelUsed]);
+    inertia_ports_.stage2_fuel_used.set_si(v, x[ts::kStage2FuelUsed]);
+    inertia_.evaluate(v);
+    // cm_wrt_mrc is + forward, the model's stations + aft.
+    const T cm_from_nose =
+        inertia_ports_.mrc_from_nose.si(v) - inertia_ports_.mass.read(v).cm_wrt_mrc_m.x();
+    return Vec3<T>(constant_like(initial_cm_from_nose_m_, ref) - cm_from_nose,
+                   constant_like(0.0, ref), constant_like(0.0, ref));
+  };
+  if constexpr (std::is_same_v<T, double>) {
+    return shift(inertia_work_);
+  } else {
+    std::vector<T> v(inertia_start_.begin(), inertia_start_.end());
+    return shift(v);
+  }
+}
+
+template Vec3<double> TwoStageRocket::cm_shift(std::span<const double>) const;
+template Vec3<AD> TwoStageRocket::cm_shift(std::span<const AD>) const;
 
 std::vector<double> TwoStageRocket::initial_vehicle_states() const {
   std::vector<double> x(ts::kStateCount, 0.0);

@@ -56,6 +56,13 @@ class TwoStageRocket : public VehicleBase<TwoStageRocket> {
   template <class T>
   void compute(const FlightCondition<T>& fc, VehicleLoads<T>& out) const;
 
+  // The CM moves forward through the body as fuel burns and jumps forward at staging.
+  bool cm_moves_in_body() const override { return true; }
+  Vec3<double> cm_shift_body_m(std::span<const double> states) const override {
+    return cm_shift(states);
+  }
+  Vec3<AD> cm_shift_body_m(std::span<const AD> states) const override { return cm_shift(states); }
+
   // Mass properties and MRC position (m from the nose, +aft) at a vehicle state; for events,
   // output and tests (allocates).
   MassProperties<double> mass_properties(std::span<const double> states) const;
@@ -72,6 +79,8 @@ class TwoStageRocket : public VehicleBase<TwoStageRocket> {
   };
   PropOutput propulsion(bool stage1_firing, bool stage2_firing) const;
   std::vector<double> inertia_values(std::span<const double> states) const;
+  template <class T>
+  Vec3<T> cm_shift(std::span<const T> states) const;
   template <class T>
   void add_inertia_rate_moment(const FlightCondition<T>& fc, bool stage1_firing, bool staged,
                                Vec3<T>& moment) const;
@@ -91,6 +100,7 @@ class TwoStageRocket : public VehicleBase<TwoStageRocket> {
   mutable std::vector<double> aero_work_, prop_work_, inertia_work_;
   ReferenceGeometry geometry_;
 
+  double initial_cm_from_nose_m_ = 0.0;  // +aft
   double capacity_kg_[2] = {0.0, 0.0};
   double thrust_N_[3] = {0.0, 0.0, 0.0};  // none, stage 1, stage 2 firing
   double mass_rate_kg_s_[3] = {0.0, 0.0, 0.0};

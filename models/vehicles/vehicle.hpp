@@ -87,6 +87,16 @@ class Vehicle {
   virtual void loads(const FlightCondition<double>& fc, VehicleLoads<double>& out) const = 0;
   virtual void loads(const FlightCondition<AD>& fc, VehicleLoads<AD>& out) const = 0;
 
+  // A vehicle whose CM moves through its body (a rocket burning and staging) says so here and
+  // gives the CM's position, body axes, relative to the body point that was the CM at its
+  // initial vehicle states. The position state follows that body point; the environment and
+  // the position output are taken at the CM (models/eom/rigid_body.hpp).
+  virtual bool cm_moves_in_body() const { return false; }
+  virtual Vec3<double> cm_shift_body_m(std::span<const double> /*vehicle_states*/) const {
+    return Vec3<double>::Zero();
+  }
+  virtual Vec3<AD> cm_shift_body_m(std::span<const AD> vehicle_states) const;
+
   // The vehicle's own discrete events. Non-const: their handlers switch the vehicle's modes.
   virtual std::vector<VehicleEvent> vehicle_events() { return {}; }
 
@@ -118,5 +128,12 @@ class VehicleBase : public Vehicle {
     static_cast<const Derived*>(this)->compute(fc, out);
   }
 };
+
+// Zero with the derivative length of the states (Eigen's AutoDiff asserts when derivative-free
+// and seeded scalars meet, core/README.md).
+inline Vec3<AD> Vehicle::cm_shift_body_m(std::span<const AD> vehicle_states) const {
+  const Eigen::Index n = vehicle_states.empty() ? 0 : vehicle_states[0].derivatives().size();
+  return Vec3<AD>(ad_constant(0.0, n), ad_constant(0.0, n), ad_constant(0.0, n));
+}
 
 }  // namespace gnomon::models

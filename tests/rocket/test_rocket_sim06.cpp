@@ -1,22 +1,20 @@
 // atmos_17_sim06 against NESC sim_06, the one readable case-17 trajectory. There is no
 // participant spread to score against (gnomon validate says NOT DECIDED), so the criterion is
 // the issue's: altitude within max(0.1 %, 5 m), true airspeed within 0.1 %, pitch within
-// 0.05 deg, at every reference time from 1 s on (true airspeed from 2 s on, see StartDeficit).
+// 0.05 deg, at every reference time from 1 s on, with every integrator.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "core/units.hpp"
+#include "models/environment/atmosphere.hpp"
 #include "tests/rocket/rocket_run.hpp"
 
 namespace gnomon::rocket_test {
 namespace {
 
-const CaseRun& sim06_case() {
-  static const CaseRun r = run("atmos_17_sim06", solvers::Method::cvode_bdf);
-  return r;
-}
 const Reference& sim06() {
   static const Reference ref;
   return ref;
@@ -29,8 +27,10 @@ struct Worst {
   }
 };
 
-TEST(RocketSim06, InsideTheIssueBounds) {
-  const CaseRun& ours = sim06_case();
+class RocketSim06EachSolver : public ::testing::TestWithParam<solvers::Method> {};
+
+TEST_P(RocketSim06EachSolver, InsideTheIssueBounds) {
+  const CaseRun ours = run("atmos_17_sim06", GetParam());
   const Reference& ref = sim06();
   Worst alt, tas, pitch;
   int compared = 0;
@@ -41,10 +41,8 @@ TEST(RocketSim06, InsideTheIssueBounds) {
     const double h_ref = ref.at(k, "altitudeMsl_ft") * units::ft;
     const double h = ours.at(k, "altitudeMsl_ft");
     alt.see(std::abs(h - h_ref) / std::max(1e-3 * std::abs(h_ref), 5.0), t);
-    if (k >= 20) {
-      const double v_ref = ref.at(k, "trueAirspeed_nmi_h") * units::knot;
-      tas.see(std::abs(ours.at(k, "trueAirspeed_nmi_h") - v_ref) / (1e-3 * v_ref), t);
-    }
+    const double v_ref = ref.at(k, "trueAirspeed_nmi_h") * units::knot;
+    tas.see(std::abs(ours.at(k, "trueAirspeed_nmi_h") - v_ref) / (1e-3 * v_ref), t);
     const double th_ref = ref.at(k, "eulerAngle_deg_Pitch");
     pitch.see(std::abs(ours.at(k, "eulerAngle_deg_Pitch") / units::deg - th_ref) / 0.05, t);
   }
@@ -57,19 +55,92 @@ TEST(RocketSim06, InsideTheIssueBounds) {
   RecordProperty("pitch_ratio", std::to_string(pitch.ratio));
 }
 
-// sim_06 prints 0.1 m/s straight up at t = 0, but its trajectory starts 0.0812 m/s slower along
-// body x: its own positions, integrated back, show it, and 0.0812 m/s is exactly 1.5 ms of the
-// 54.14 m/s^2 lift-off thrust. We start from the printed state, so before 2 s (where 0.0812 m/s
-// is still above 0.1 % of the airspeed) the difference is that offset and nothing else.
-TEST(RocketSim06, StartDeficitIsTheOnlyEarlyDifference) {
+INSTANTIATE_TEST_SUITE_P(Rocket, RocketSim06EachSolver,
+                         ::testing::Values(solvers::Method::cvode_bdf, solvers::Method::cvode_adams,
+                                           solvers::Method::arkode_erk,
+                                           solvers::Method::arkode_esdirk, solvers::Method::ida,
+                                           solvers::Method::radau5),
+                         [](const auto& info) {
+                           std::string name = solvers::method_name(info.param);
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
+
+const CaseRun& sim06_case() {
+  static const CaseRun r = run("atmos_17_sim06", solvers::Method::cvode_bdf);
+  return r;
+}
+
+// The first two seconds, before the atmosphere or the attitude matter: with sim_06's effective
+// start (its t = 0 row less 1.5 ms of thrust, see the case file) and the position of the CM,
+// speed and height agree to 2 mm/s and 0.2 mm (our speed gains 0.6 mm/s per second, 1e-5 of the
+// thrust acceleration). The printed start alone would leave 0.081 m/s, the position of the
+// lift-off CM point 0.16 m by 1 s.
+TEST(RocketSim06, FirstSecondsAgreeToMillimetres) {
   const CaseRun& ours = sim06_case();
   const Reference& ref = sim06();
-  const double deficit = 1.5e-3 * 17e6 / 314000.0;
   for (long k = 1; k < 20; ++k) {
-    const double dv =
-        ours.at(k, "trueAirspeed_nmi_h") - ref.at(k, "trueAirspeed_nmi_h") * units::knot;
-    EXPECT_NEAR(dv, deficit, 0.01 * deficit) << "t = " << 0.1 * k;
+    SCOPED_TRACE(0.1 * k);
+    EXPECT_NEAR(ours.at(k, "trueAirspeed_nmi_h"), ref.at(k, "trueAirspeed_nmi_h") * units::knot,
+                2e-3);
+    EXPECT_NEAR(ours.at(k, "altitudeMsl_ft"), ref.at(k, "altitudeMsl_ft") * units::ft, 2e-4);
   }
+}
+
+// The position columns are the CM's, and the CM moves through the body as fuel burns: the
+// position's rate minus the velocity is the CM's velocity through the body, 7.497148 m /
+// 37.38045 s = 0.2006 m/s in the stage-1 burn, 0.0139 m/s in the stage-2 burn, nothing in the
+// coasts. sim_06's rows show the same, and ours follow them to 0.5 mm/s at every row (central
+// differences over 0.1 s; rows next to an event left out).
+TEST(RocketSim06, PositionMovesWithTheCmAsInSim06) {
+  const CaseRun& ours = sim06_case();
+  const Reference& ref = sim06();
+  auto drift = [](auto value, long k) {
+    double d2 = 0.0;
+    for (const char* axis : {"X", "Y", "Z"}) {
+      const std::string p = std::string("eiPosition_ft_") + axis;
+      const double rate = (value(k + 1, p) - value(k - 1, p)) / 0.2;
+      const double d = rate - value(k, std::string("eiVelocity_ft_s_") + axis);
+      d2 += d * d;
+    }
+    return std::sqrt(d2);
+  };
+  auto our_value = [&](long i, const std::string& c) { return ours.at(i, c); };
+  auto ref_value = [&](long i, const std::string& c) { return ref.at(i, c) * units::ft; };
+  double worst = 0.0;
+  for (long k = 1; k < 2000; ++k) {
+    const double t = 0.1 * k;
+    const bool near_event =
+        std::abs(t - 37.38) < 0.2 || std::abs(t - 134.17) < 0.2 || std::abs(t - 195.36) < 0.2;
+    if (!near_event) worst = std::max(worst, std::abs(drift(our_value, k) - drift(ref_value, k)));
+  }
+  EXPECT_LT(worst, 5e-4);
+  const double cm_speed = (16.91879 - 9.421642) / (180000.0 / (17e6 / (360.0 * 9.8066)));
+  EXPECT_NEAR(drift(our_value, 20), cm_speed, 2e-3);  // t = 2 s, before the rates build up
+  EXPECT_LT(drift(our_value, 800), 1e-4);             // coast
+}
+
+// AtmosphereModel::sim06 evaluated at sim_06's own altitudes gives its temperature, pressure
+// and density columns (US 1976 would miss the pressure by up to 36 % above 85 km).
+TEST(RocketSim06, Sim06AtmosphereGivesItsColumns) {
+  const Reference& ref = sim06();
+  double worst_p = 0.0, worst_rho = 0.0, worst_t = 0.0, us1976_p = 0.0;
+  for (const auto& [k, i] : ref.row_of) {
+    (void)i;
+    const double z = ref.at(k, "altitudeMsl_ft") * units::ft;
+    const auto a = environment::atmosphere(environment::AtmosphereModel::sim06, z);
+    const double p = ref.at(k, "ambientPressure_lbf_ft2") * units::lbf_per_ft2;
+    const double rho = ref.at(k, "airDensity_slug_ft3") * units::slug_per_ft3;
+    worst_p = std::max(worst_p, std::abs(a.pressure_Pa / p - 1.0));
+    worst_rho = std::max(worst_rho, std::abs(a.density_kg_m3 / rho - 1.0));
+    worst_t = std::max(
+        worst_t, std::abs(a.temperature_K / units::rankine - ref.at(k, "ambientTemperature_dgR")));
+    us1976_p = std::max(us1976_p, std::abs(environment::us1976(z).pressure_Pa / p - 1.0));
+  }
+  EXPECT_LT(worst_p, 3e-4);
+  EXPECT_LT(worst_rho, 3e-4);
+  EXPECT_LT(worst_t, 1e-5);  // degR
+  EXPECT_GT(us1976_p, 0.2);
 }
 
 // rtol 1e-8 against 1e-11: the final altitude moves by less than a metre.

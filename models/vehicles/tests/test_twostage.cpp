@@ -139,6 +139,34 @@ TEST(TwoStage, ReferenceAreaOverride) {
   EXPECT_DOUBLE_EQ(TwoStageRocket(test::bundled_config()).geometry().area_m2, 7.0);
 }
 
+// The CM's place relative to the body point that was the CM at lift-off (+ forward): the
+// distance between the file's CG stations (CASES.md 2.6), continuous while a stage burns,
+// stepping 4.623662 m forward at staging only.
+TEST(TwoStage, CmShiftFollowsTheStations) {
+  const TwoStageRocket v(test::bundled_config());
+  ASSERT_TRUE(v.cm_moves_in_body());
+  const double liftoff = 16.91879;
+  auto shift = [&](auto x) { return v.cm_shift_body_m(std::span<const double>(x)); };
+  EXPECT_EQ(shift(v.initial_vehicle_states()).norm(), 0.0);
+  EXPECT_NEAR(shift(states(90000, 0, true, false, false)).x(), (liftoff - 9.421642) / 2, 1e-9);
+  EXPECT_NEAR(shift(states(180000, 0, false, false, false)).x(), liftoff - 9.421642, 1e-9);
+  EXPECT_NEAR(shift(states(180000, 0, false, true, true)).x(), liftoff - 4.79798, 1e-9);
+  EXPECT_NEAR(shift(states(180000, 80000, false, false, true)).x(), liftoff - 3.947368, 1e-9);
+  const auto s = shift(states(180000, 40000, false, true, true));
+  EXPECT_EQ(s.y(), 0.0);
+  EXPECT_EQ(s.z(), 0.0);
+
+  // The AD overload: same value, and d(shift)/d(fuel used) is the CG travel per kilogram.
+  std::array<AD, twostage::kStateCount> xa;
+  const auto x = states(180000, 40000, false, true, true);
+  for (std::size_t i = 0; i < x.size(); ++i) xa[i] = ad_constant(x[i], 2);
+  xa[twostage::kStage2FuelUsed] = AD(x[1], 2, 1);
+  const Vec3<AD> sa = v.cm_shift_body_m(std::span<const AD>(xa));
+  EXPECT_DOUBLE_EQ(sa.x().value(), s.x());
+  EXPECT_NEAR(sa.x().derivatives()[1], (4.79798 - 3.947368) / 80000.0, 1e-15);
+  EXPECT_EQ(sa.x().derivatives()[0], 0.0);
+}
+
 // The AD overload gives the same values and the derivatives of a finite difference.
 TEST(TwoStage, AdMatchesDoubleAndFiniteDifferences) {
   const TwoStageRocket v(test::bundled_config());

@@ -31,6 +31,17 @@ TEST(TwoStageAllocation, DoubleLoadsAllocateNothing) {
   EXPECT_EQ(allocations_in_loads(v, test::states(180000, 100, false, true, true)), 0);
 }
 
+TEST(TwoStageAllocation, DoubleCmShiftAllocatesNothing) {
+  const TwoStageRocket v(gnomon::models::test::bundled_config());
+  const auto x = test::states(180000, 100, false, true, true);
+  (void)v.cm_shift_body_m(std::span<const double>(x));  // warm
+  const long before = gnomon::test::allocations();
+  double sum = 0.0;
+  for (int i = 0; i < 10; ++i) sum += v.cm_shift_body_m(std::span<const double>(x)).x();
+  EXPECT_EQ(gnomon::test::allocations() - before, 0);
+  EXPECT_GT(sum, 0.0);
+}
+
 TEST(TwoStageAllocation, CounterSeesAllocations) {
   const TwoStageRocket v(test::bundled_config());
   const long before = gnomon::test::allocations();
