@@ -48,8 +48,14 @@ void Rhs(benchmark::State& state, const char* id) {
   const auto s = make_setup(id, error);
   if (!s) return state.SkipWithError(error.c_str());
   std::vector<double> ydot(s->y.size());
+  // A solver never asks twice at one state; alternating between two keeps a vehicle that reuses
+  // work at an unchanged state (the rocket's inertia model) from looking faster than it is.
+  std::vector<double> y2 = s->y;
+  for (double& v : y2) v = v * (1.0 + 1e-9) + 1e-12;
+  bool other = false;
   for (auto _ : state) {
-    s->system.rhs(s->t, s->y, ydot);
+    s->system.rhs(s->t, other ? y2 : s->y, ydot);
+    other = !other;
     benchmark::DoNotOptimize(ydot.data());
     benchmark::ClobberMemory();
   }

@@ -99,13 +99,30 @@ TwoStageRocket::TwoStageRocket(const TwoStageConfig& c)
 }
 
 template <class T>
+void TwoStageRocket::evaluate_inertia(std::span<const T> x, std::vector<T>& v) const {
+  const T& ref = x[ts::kStage1FuelUsed];
+  inertia_ports_.staged.set_si(v, constant_like(on(value_of(x[ts::kStaged])) ? 1.0 : 0.0, ref));
+  inertia_ports_.stage1_fuel_used.set_si(v, x[ts::kStage1FuelUsed]);
+  inertia_ports_.stage2_fuel_used.set_si(v, x[ts::kStage2FuelUsed]);
+  inertia_.evaluate(v);
+}
+
+// The equations of motion ask for the CM shift and then for the loads at the same state, so the
+// double path evaluates the inertia model again only when its inputs change.
+const std::vector<double>& TwoStageRocket::inertia_work(std::span<const double> x) const {
+  const std::array<double, 3> inputs = {on(x[ts::kStaged]) ? 1.0 : 0.0, x[ts::kStage1FuelUsed],
+                                        x[ts::kStage2FuelUsed]};
+  if (inputs != inertia_inputs_) {
+    evaluate_inertia(x, inertia_work_);
+    inertia_inputs_ = inputs;
+  }
+  return inertia_work_;
+}
+
+template <class T>
 Vec3<T> TwoStageRocket::cm_shift(std::span<const T> x) const {
   const T& ref = x[ts::kStage1FuelUsed];
-  auto shift = [&](std::vector<T>& v) {
-    inertia_ports_.staged.set_si(v, constant_like(on(value_of(x[ts::kStaged])) ? 1.0 : 0.0, ref));
-    inertia_ports_.stage1_fuel_used.set_si(v, x[ts::kStage1FuelUsed]);
-    inertia_ports_.stage2_fuel_used.set_si(v, x[ts::kStage2FuelUsed]);
-    inertia_.evaluate(v);
+  auto shift = [&](const std::vector<T>& v) {
     // cm_wrt_mrc is + forward, the model's stations + aft.
     const T cm_from_nose =
         inertia_ports_.mrc_from_nose.si(v) - inertia_ports_.mass.read(v).cm_wrt_mrc_m.x();
@@ -113,9 +130,10 @@ Vec3<T> TwoStageRocket::cm_shift(std::span<const T> x) const {
                    constant_like(0.0, ref), constant_like(0.0, ref));
   };
   if constexpr (std::is_same_v<T, double>) {
-    return shift(inertia_work_);
+    return shift(inertia_work(x));
   } else {
     std::vector<T> v(inertia_start_.begin(), inertia_start_.end());
+    evaluate_inertia(x, v);
     return shift(v);
   }
 }
@@ -147,10 +165,7 @@ TwoStageRocket::PropOutput TwoStageRocket::propulsion(bool stage1_firing,
 
 std::vector<double> TwoStageRocket::inertia_values(std::span<const double> x) const {
   std::vector<double> v = inertia_start_;
-  inertia_ports_.staged.set_si(v, on(x[ts::kStaged]) ? 1.0 : 0.0);
-  inertia_ports_.stage1_fuel_used.set_si(v, x[ts::kStage1FuelUsed]);
-  inertia_ports_.stage2_fuel_used.set_si(v, x[ts::kStage2FuelUsed]);
-  inertia_.evaluate(v);
+  evaluate_inertia(x, v);
   return v;
 }
 
@@ -208,22 +223,19 @@ void TwoStageRocket::compute(const FlightCondition<T>& fc, VehicleLoads<T>& out)
 
   MassProperties<T> mp;
   AeroCoefficients<T> coeff;
-  auto fill = [&](std::vector<T>& iv, std::vector<T>& av) {
-    inertia_ports_.staged.set_si(iv, constant_like(staged ? 1.0 : 0.0, ref));
-    inertia_ports_.stage1_fuel_used.set_si(iv, x[ts::kStage1FuelUsed]);
-    inertia_ports_.stage2_fuel_used.set_si(iv, x[ts::kStage2FuelUsed]);
-    inertia_.evaluate(iv);
+  if constexpr (std::is_same_v<T, double>) {
+    mp = inertia_ports_.mass.read(inertia_work(x));
+    aero_ports_.feed(fc.air, aero_work_);
+    aero_.evaluate(aero_work_);
+    coeff = aero_ports_.read(aero_work_);
+  } else {
+    std::vector<T> iv(inertia_start_.begin(), inertia_start_.end());
+    evaluate_inertia(x, iv);
     mp = inertia_ports_.mass.read(iv);
+    std::vector<T> av(aero_start_.begin(), aero_start_.end());
     aero_ports_.feed(fc.air, av);
     aero_.evaluate(av);
     coeff = aero_ports_.read(av);
-  };
-  if constexpr (std::is_same_v<T, double>) {
-    fill(inertia_work_, aero_work_);
-  } else {
-    std::vector<T> iv(inertia_start_.begin(), inertia_start_.end());
-    std::vector<T> av(aero_start_.begin(), aero_start_.end());
-    fill(iv, av);
   }
   out.mass_kg = mp.mass_kg;
   out.inertia_kg_m2 = mp.inertia_kg_m2;

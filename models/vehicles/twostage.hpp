@@ -3,6 +3,8 @@
 // three twostage_*.dml files, with the fuel burned by each stage integrated as a vehicle state so
 // mass, CG and inertia are continuous functions of the state. Burnout, staging and stage-2
 // ignition are discrete events (see twostage.md for the logic and the variable-mass terms).
+#include <array>
+#include <cmath>
 #include <span>
 #include <string>
 #include <utility>
@@ -80,6 +82,9 @@ class TwoStageRocket : public VehicleBase<TwoStageRocket> {
   PropOutput propulsion(bool stage1_firing, bool stage2_firing) const;
   std::vector<double> inertia_values(std::span<const double> states) const;
   template <class T>
+  void evaluate_inertia(std::span<const T> states, std::vector<T>& values) const;
+  const std::vector<double>& inertia_work(std::span<const double> states) const;
+  template <class T>
   Vec3<T> cm_shift(std::span<const T> states) const;
   template <class T>
   void add_inertia_rate_moment(const FlightCondition<T>& fc, bool stage1_firing, bool staged,
@@ -98,6 +103,8 @@ class TwoStageRocket : public VehicleBase<TwoStageRocket> {
   std::vector<double> aero_start_, prop_start_, inertia_start_;  // overrides applied
   // Reused by the double right-hand side so it allocates nothing.
   mutable std::vector<double> aero_work_, prop_work_, inertia_work_;
+  // The inputs inertia_work_ was last evaluated at (staged flag, fuel used 1 and 2).
+  mutable std::array<double, 3> inertia_inputs_ = {NAN, NAN, NAN};
   ReferenceGeometry geometry_;
 
   double initial_cm_from_nose_m_ = 0.0;  // +aft
