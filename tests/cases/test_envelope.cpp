@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "apps/runner/validate_case.hpp"
+#include "tests/support/methods.hpp"
 
 namespace gnomon::runner {
 namespace {
@@ -51,21 +52,14 @@ TEST_P(EachSolver, InsideEnvelope) {
   expect_inside(std::get<0>(GetParam()), std::get<1>(GetParam()));
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Cases, EachSolver,
-    ::testing::Combine(::testing::Values("atmos_01", "atmos_02", "atmos_06", "atmos_09"),
-                       ::testing::Values(solvers::Method::cvode_bdf, solvers::Method::cvode_adams,
-                                         solvers::Method::arkode_erk,
-                                         solvers::Method::arkode_esdirk, solvers::Method::ida,
-                                         solvers::Method::radau5)),
-    [](const auto& info) {
-      std::string name =
-          std::get<0>(info.param) + "_" + solvers::method_name(std::get<1>(info.param));
-      for (char& ch : name) {
-        if (ch == '-') ch = '_';
-      }
-      return name;
-    });
+INSTANTIATE_TEST_SUITE_P(Cases, EachSolver,
+                         ::testing::Combine(::testing::Values("atmos_01", "atmos_02", "atmos_06",
+                                                              "atmos_09"),
+                                            ::testing::ValuesIn(test::kAllMethods)),
+                         [](const auto& info) {
+                           return std::get<0>(info.param) + "_" +
+                                  test::method_test_name(std::get<1>(info.param));
+                         });
 
 }  // namespace
 }  // namespace gnomon::runner

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "apps/runner/simulation.hpp"
+#include "tests/support/methods.hpp"
 
 namespace gnomon::runner {
 namespace {
@@ -64,11 +65,7 @@ INSTANTIATE_TEST_SUITE_P(Methods, Implicit,
                          ::testing::Values(solvers::Method::cvode_bdf,
                                            solvers::Method::arkode_esdirk, solvers::Method::ida,
                                            solvers::Method::radau5),
-                         [](const auto& info) {
-                           std::string n = solvers::method_name(info.param);
-                           std::replace(n.begin(), n.end(), '-', '_');
-                           return n;
-                         });
+                         [](const auto& info) { return test::method_test_name(info.param); });
 
 }  // namespace
 }  // namespace gnomon::runner

@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "apps/runner/validate_case.hpp"
+#include "tests/support/methods.hpp"
 
 namespace gnomon::runner {
 namespace {
@@ -36,18 +37,13 @@ TEST_P(EverySolver, InsideEnvelope) {
   expect_inside(c);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Sweep, EverySolver,
-    ::testing::Combine(::testing::ValuesIn(cases_with_envelope()),
-                       ::testing::Values(solvers::Method::cvode_bdf, solvers::Method::cvode_adams,
-                                         solvers::Method::arkode_erk,
-                                         solvers::Method::arkode_esdirk, solvers::Method::ida,
-                                         solvers::Method::radau5)),
-    [](const auto& info) {
-      std::string n = std::get<0>(info.param) + "_" + solvers::method_name(std::get<1>(info.param));
-      std::replace(n.begin(), n.end(), '-', '_');
-      return n;
-    });
+INSTANTIATE_TEST_SUITE_P(Sweep, EverySolver,
+                         ::testing::Combine(::testing::ValuesIn(cases_with_envelope()),
+                                            ::testing::ValuesIn(test::kAllMethods)),
+                         [](const auto& info) {
+                           return std::get<0>(info.param) + "_" +
+                                  test::method_test_name(std::get<1>(info.param));
+                         });
 
 class Tolerance : public ::testing::TestWithParam<std::tuple<std::string, double>> {};
 

@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "apps/runner/validate_case.hpp"
+#include "tests/support/methods.hpp"
 
 namespace gnomon::runner {
 namespace {
@@ -76,10 +77,7 @@ INSTANTIATE_TEST_SUITE_P(
                        ::testing::Values(solvers::Method::arkode_esdirk, solvers::Method::ida,
                                          solvers::Method::radau5)),
     [](const auto& info) {
-      std::string name =
-          std::get<0>(info.param) + "_" + solvers::method_name(std::get<1>(info.param));
-      std::replace(name.begin(), name.end(), '-', '_');
-      return name;
+      return std::get<0>(info.param) + "_" + test::method_test_name(std::get<1>(info.param));
     });
 
 struct Step {

@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "tests/rocket/rocket_run.hpp"
+#include "tests/support/methods.hpp"
 
 namespace gnomon::rocket_test {
 namespace {
@@ -80,18 +81,8 @@ TEST_P(RocketEachSolver, EventsAndFinalAltitude) {
   EXPECT_NEAR(r.final("altitudeMsl_ft"), reference_altitude_m, 0.1);
 }
 
-INSTANTIATE_TEST_SUITE_P(Rocket, RocketEachSolver,
-                         ::testing::Values(solvers::Method::cvode_bdf, solvers::Method::cvode_adams,
-                                           solvers::Method::arkode_erk,
-                                           solvers::Method::arkode_esdirk, solvers::Method::ida,
-                                           solvers::Method::radau5),
-                         [](const auto& info) {
-                           std::string name = solvers::method_name(info.param);
-                           for (char& ch : name) {
-                             if (ch == '-') ch = '_';
-                           }
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Rocket, RocketEachSolver, ::testing::ValuesIn(test::kAllMethods),
+                         [](const auto& info) { return test::method_test_name(info.param); });
 
 }  // namespace
 }  // namespace gnomon::rocket_test

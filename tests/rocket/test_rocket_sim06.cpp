@@ -11,6 +11,7 @@
 #include "core/units.hpp"
 #include "models/environment/atmosphere.hpp"
 #include "tests/rocket/rocket_run.hpp"
+#include "tests/support/methods.hpp"
 
 namespace gnomon::rocket_test {
 namespace {
@@ -55,16 +56,8 @@ TEST_P(RocketSim06EachSolver, InsideTheIssueBounds) {
   RecordProperty("pitch_ratio", std::to_string(pitch.ratio));
 }
 
-INSTANTIATE_TEST_SUITE_P(Rocket, RocketSim06EachSolver,
-                         ::testing::Values(solvers::Method::cvode_bdf, solvers::Method::cvode_adams,
-                                           solvers::Method::arkode_erk,
-                                           solvers::Method::arkode_esdirk, solvers::Method::ida,
-                                           solvers::Method::radau5),
-                         [](const auto& info) {
-                           std::string name = solvers::method_name(info.param);
-                           std::replace(name.begin(), name.end(), '-', '_');
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Rocket, RocketSim06EachSolver, ::testing::ValuesIn(test::kAllMethods),
+                         [](const auto& info) { return test::method_test_name(info.param); });
 
 const CaseRun& sim06_case() {
   static const CaseRun r = run("atmos_17_sim06", solvers::Method::cvode_bdf);
