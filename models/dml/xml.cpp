@@ -28,25 +28,26 @@ using ParserPtr = std::unique_ptr<xmlParserCtxt, decltype(&xmlFreeParserCtxt)>;
 
 ParserPtr new_parser(const std::string& path) {
   ParserPtr ctxt(xmlNewParserCtxt(), &xmlFreeParserCtxt);
-  if (!ctxt) throw LoadError(path + ":0: cannot create an XML parser");
+  if (!ctxt) throw LoadError(path + ": cannot create an XML parser");
   return ctxt;
 }
 
 std::string too_large(const std::string& path, std::uintmax_t bytes) {
-  return path + ":0: " + std::to_string(bytes) +
+  return path + ": " + std::to_string(bytes) +
          " bytes is too large for a DAVE-ML file (limit 64 MiB)";
 }
 
 XmlDocPtr checked(XmlDocPtr doc, xmlParserCtxt* ctxt, const std::string& path) {
   const xmlError* err = xmlCtxtGetLastError(ctxt);
   if (!doc || (err && err->level >= XML_ERR_ERROR)) {
-    if (!err) throw LoadError(path + ":0: cannot read the file");
+    if (!err) throw LoadError(path + ": cannot read the file");
     std::string message = err->message ? trimmed(err->message) : "malformed XML";
     std::replace(message.begin(), message.end(), '\n', ' ');
     if (err->code == XML_IO_LOAD_ERROR || err->domain == XML_FROM_IO) {
-      throw LoadError(path + ":0: cannot open the file");
+      throw LoadError(path + ": cannot open the file");
     }
-    throw LoadError(path + ":" + std::to_string(err->line) + ": malformed XML: " + message);
+    const std::string at = err->line > 0 ? path + ":" + std::to_string(err->line) : path;
+    throw LoadError(at + ": malformed XML: " + message);
   }
   return doc;
 }
@@ -58,10 +59,10 @@ XmlDocPtr parse_xml_file(const std::string& path) {
   if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
     std::fclose(f);
   } else {
-    throw LoadError(path + ":0: cannot open the file");
+    throw LoadError(path + ": cannot open the file");
   }
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw LoadError(path + ":0: is a directory");
+  if (std::filesystem::is_directory(path, ec)) throw LoadError(path + ": is a directory");
   if (std::filesystem::is_regular_file(path, ec)) {
     const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
     if (!ec && bytes > kMaxDmlFileBytes) throw LoadError(too_large(path, bytes));
@@ -161,7 +162,9 @@ void Reporter::fail(int line, const std::string& problem) const {
       one_line += ch;
     }
   }
-  throw LoadError(path_ + ":" + std::to_string(line) + ": " + one_line);
+  // A problem with no line of its own (the file as a whole) names just the file.
+  throw LoadError(line > 0 ? path_ + ":" + std::to_string(line) + ": " + one_line
+                           : path_ + ": " + one_line);
 }
 
 std::string Reporter::required_attribute(const xmlNode* node, const char* name) const {

@@ -17,7 +17,7 @@ expect_error 2 'would write more than 2e7 rows' run long.case -o long.csv
 truncate -s 2M big.case
 expect_error 2 'big.case: 2097152 bytes is too large for a case file \(limit 1 MiB\)' run big.case
 truncate -s 65M big.dml
-expect_error 2 'big.dml:0: 68157440 bytes is too large for a DAVE-ML file \(limit 64 MiB\)' \
+expect_error 2 'big.dml: 68157440 bytes is too large for a DAVE-ML file \(limit 64 MiB\)' \
   dml check big.dml
 truncate -s 300M big.csv
 expect_error 2 'big.csv: 314572800 bytes is too large for a trajectory CSV \(limit 256 MiB\)' \

@@ -69,10 +69,10 @@ try DAVE-ML "table size does not match its breakpoints" 2 "count.dml:14: table '
 try DAVE-ML "breakpoints not increasing" 2 "order.dml:8: breakpoints of 'bp' must increase strictly" dml check order.dml
 try DAVE-ML "dependency cycle" 2 "cycle.dml:5: dependency cycle" dml check cycle.dml
 try DAVE-ML "line break inside a quoted name" 2 "linebreak.dml:6: variable 'y' uses undefined variable 'w\\\\nw'" dml check linebreak.dml
-try DAVE-ML "file over 64 MiB" 2 'huge.dml:0: 68157440 bytes is too large for a DAVE-ML file \(limit 64 MiB\)' dml check huge.dml
+try DAVE-ML "file over 64 MiB" 2 'huge.dml: 68157440 bytes is too large for a DAVE-ML file \(limit 64 MiB\)' dml check huge.dml
 try DAVE-ML "table over 10 million points" 2 "points.dml:13: table 'f' \(4000 x 4000\) has more than 10000000 points" dml check points.dml
-try DAVE-ML "missing file" 2 'absent.dml:0: cannot open the file' dml check absent.dml
-try DAVE-ML "a folder" 2 '\.:0: is a directory' dml check .
+try DAVE-ML "missing file" 2 'absent.dml: cannot open the file' dml check absent.dml
+try DAVE-ML "a folder" 2 '\.: is a directory' dml check .
 
 # Case files.
 good_case='[case]\ntitle = t\nend_time_s = 1\n[initial]\nlatitude_deg = 0\nlongitude_deg = 0\naltitude_ft = 1000\n[vehicle]\ntype = dml_body\naero_model = none\ninertia_model = brick_inertia.dml\n'

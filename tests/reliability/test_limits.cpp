@@ -73,7 +73,7 @@ std::string table_model(const std::vector<int>& sizes) {
 TEST_F(Limits, DmlFileOver64MiBIsRefusedBeforeParsing) {
   const std::string path = sparse("big.dml", (std::uintmax_t{64} << 20) + 1);
   EXPECT_EQ(message_of<LoadError>([&] { Model::load(path); }),
-            path + ":0: 67108865 bytes is too large for a DAVE-ML file (limit 64 MiB)");
+            path + ": 67108865 bytes is too large for a DAVE-ML file (limit 64 MiB)");
 }
 
 TEST_F(Limits, DmlFileOf64MiBIsRead) {
@@ -85,13 +85,13 @@ TEST_F(Limits, DmlFileOf64MiBIsRead) {
 
 TEST_F(Limits, DmlFolderIsNamed) {
   EXPECT_EQ(message_of<LoadError>([&] { Model::load(dir_.string()); }),
-            dir_.string() + ":0: is a directory");
+            dir_.string() + ": is a directory");
 }
 
 TEST(DmlLimits, InMemoryDocumentOver64MiBIsRefused) {
   const std::string text((std::size_t{64} << 20) + 1, ' ');
   EXPECT_EQ(message_of<LoadError>([&] { Model::load_from_memory(text, "mem.dml"); }),
-            "mem.dml:0: 67108865 bytes is too large for a DAVE-ML file (limit 64 MiB)");
+            "mem.dml: 67108865 bytes is too large for a DAVE-ML file (limit 64 MiB)");
 }
 
 TEST(DmlLimits, TableOver10MillionPointsIsRefused) {

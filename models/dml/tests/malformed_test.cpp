@@ -1,4 +1,5 @@
-// Each kind of bad input gives one LoadError line "FILE:LINE: problem".
+// Each kind of bad input gives one LoadError line "FILE:LINE: problem" ("FILE: problem" when
+// the problem is the file as a whole, line 0 here).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,7 +24,8 @@ void expect_load_error(const std::string& path, int line, const std::string& pro
     FAIL() << path << " loaded but should not";
   } catch (const LoadError& e) {
     const std::string what = e.what();
-    EXPECT_EQ(what.rfind(path + ":" + std::to_string(line) + ": ", 0), 0u) << what;
+    const std::string at = line > 0 ? path + ":" + std::to_string(line) : path;
+    EXPECT_EQ(what.rfind(at + ": ", 0), 0u) << what;
     EXPECT_NE(what.find(problem), std::string::npos) << what;
     EXPECT_EQ(what.find('\n'), std::string::npos) << what;
   }
