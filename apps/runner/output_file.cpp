@@ -1,5 +1,6 @@
 #include "apps/runner/output_file.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -52,7 +53,9 @@ void AtomicOutputFile::write(std::string_view text) {
 }
 
 void AtomicOutputFile::commit() {
-  const bool ok = std::fflush(file_) == 0 && !std::ferror(file_);
+  // The data reach the disk before the rename does, so a crash just after it cannot leave an
+  // empty or short file under the target name.
+  const bool ok = std::fflush(file_) == 0 && !std::ferror(file_) && ::fsync(::fileno(file_)) == 0;
   const int close_rc = std::fclose(file_);
   file_ = nullptr;
   if (!ok || close_rc != 0) throw OutputError(path_ + ": write failed: " + std::strerror(errno));
@@ -60,6 +63,15 @@ void AtomicOutputFile::commit() {
     throw OutputError(path_ + ": cannot replace: " + std::strerror(errno));
   }
   done_ = true;
+  // And the rename itself; where a folder cannot be synced (some file systems) the file is
+  // complete all the same.
+  fs::path dir = fs::path(path_).parent_path();
+  if (dir.empty()) dir = ".";
+  const int dir_fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+  if (dir_fd >= 0) {
+    (void)::fsync(dir_fd);
+    ::close(dir_fd);
+  }
 }
 
 void AtomicOutputFile::keep_as(const std::string& partial_path) {
