@@ -7,7 +7,12 @@
 
 namespace gnomon {
 
-using AD = Eigen::AutoDiffScalar<Eigen::VectorXd>;
+// At most this many derivative directions, held in place: with Eigen's default VectorXd every
+// AutoDiff operation allocates, which made the exact Jacobian 4x slower than finite differences.
+// Jacobians wider than this are taken in slices of columns (apps/runner/simulation.cpp).
+inline constexpr int kMaxDerivatives = 32;
+using Derivatives = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDerivatives, 1>;
+using AD = Eigen::AutoDiffScalar<Derivatives>;
 
 template <class T>
 using Vec3 = Eigen::Matrix<T, 3, 1>;
@@ -28,7 +33,7 @@ inline double value_of(const AD& x) {
 // expression built only from derivative-free (size 0) scalars meets a seeded one, so constants
 // mixed into seeded computations are safest created this way.
 inline AD ad_constant(double value, Eigen::Index n) {
-  return AD(value, Eigen::VectorXd::Zero(n));
+  return AD(value, Derivatives::Zero(n));
 }
 
 }  // namespace gnomon

@@ -1,5 +1,6 @@
 // libFuzzer target for the DAVE-ML reader: any byte string must either load or throw one
 // LoadError of one line naming the file; a model that loads must evaluate without faults.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -28,7 +29,9 @@ void exercise(const Model& m) {
   }
   std::vector<AD> a = m.initial_values<AD>();
   const auto inputs = m.declared_inputs();
-  const auto n = static_cast<Eigen::Index>(inputs.size());
+  // As many directions as the AD type holds; the rest stay constants.
+  const auto n =
+      std::min<Eigen::Index>(static_cast<Eigen::Index>(inputs.size()), gnomon::kMaxDerivatives);
   for (Eigen::Index k = 0; k < n; ++k) {
     AD& x = a[inputs[static_cast<std::size_t>(k)]];
     x = AD(x.value(), n, k);

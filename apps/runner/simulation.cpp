@@ -240,20 +240,27 @@ solvers::OdeSystem make_system(const eom::Environment& env,
     eom::derivatives(env, *vehicle, t, y, ydot, s);
     return 0;
   };
+  // Columns in slices of at most kMaxDerivatives (one slice for every bundled vehicle).
   sys.jacobian = [env, vehicle, n](double t, std::span<const double> y, Eigen::MatrixXd& jac) {
+    const auto size = static_cast<Eigen::Index>(n);
+    jac.resize(size, size);
     std::vector<AD> ya(n), yd(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      ya[i] = AD(y[i], static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(i));
-    }
     eom::Snapshot<AD> s;
-    eom::derivatives<AD>(env, *vehicle, t, ya, yd, s);
-    jac.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto& d = yd[i].derivatives();
-      if (d.size() == 0) {
-        jac.row(static_cast<Eigen::Index>(i)).setZero();
-      } else {
-        jac.row(static_cast<Eigen::Index>(i)) = d.transpose();
+    for (Eigen::Index first = 0; first < size; first += kMaxDerivatives) {
+      const Eigen::Index width = std::min<Eigen::Index>(kMaxDerivatives, size - first);
+      for (Eigen::Index i = 0; i < size; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        ya[k] =
+            i >= first && i < first + width ? AD(y[k], width, i - first) : ad_constant(y[k], width);
+      }
+      eom::derivatives<AD>(env, *vehicle, t, ya, yd, s);
+      for (Eigen::Index i = 0; i < size; ++i) {
+        const auto& d = yd[static_cast<std::size_t>(i)].derivatives();
+        if (d.size() == 0) {
+          jac.block(i, first, 1, width).setZero();
+        } else {
+          jac.block(i, first, 1, width) = d.transpose();
+        }
       }
     }
     return 0;

@@ -64,7 +64,7 @@ T lookup(const Program& p, const detail::Table& table, const std::vector<T>& val
   } else {
     double grad[32];
     const double v = detail::interpolate(p, table, x, grad);
-    T out(v, Eigen::VectorXd::Zero(values.front().derivatives().size()));
+    T out(v, T::DerType::Zero(values.front().derivatives().size()));
     for (std::uint32_t k = 0; k < table.axis_count; ++k) {
       if (grad[k] != 0.0) out.derivatives() += grad[k] * values[axes[k].var].derivatives();
     }
@@ -310,7 +310,7 @@ void Model::evaluate(std::vector<T>& values) const {
     for (const T& v : values) ctx.size = std::max(ctx.size, v.derivatives().size());
     // Values the caller left without derivatives are constants of the evaluation.
     for (T& v : values) {
-      if (v.derivatives().size() != ctx.size) v.derivatives() = Eigen::VectorXd::Zero(ctx.size);
+      if (v.derivatives().size() != ctx.size) v.derivatives() = T::DerType::Zero(ctx.size);
     }
     std::vector<T> stack(std::max<std::uint32_t>(p.max_stack, 1), constant<T>(0.0, ctx));
     run_steps(p, values, stack.data(), ctx);

@@ -25,7 +25,7 @@ struct ScalarOps<AD> {
   struct Context {
     Eigen::Index size = 0;  // derivative length shared by every value of one evaluation
   };
-  static AD constant(double v, const Context& c) { return AD(v, Eigen::VectorXd::Zero(c.size)); }
+  static AD constant(double v, const Context& c) { return AD(v, Derivatives::Zero(c.size)); }
   static AD chain(const AD& x, double fx, double slope) { return AD(fx, slope * x.derivatives()); }
   // f(x, y) with partials fx, fy
   static AD chain2(const AD& x, const AD& y, double f, double fx, double fy) {

@@ -115,7 +115,7 @@ TrimEvaluation evaluate_trim(const eom::Environment& env, const models::F16& f16
   const std::vector<double> dy = state_derivative_wrt_pitch(ic, y);
   std::vector<AD> ya(y.size()), yd(y.size());
   for (std::size_t i = 0; i < y.size(); ++i) {
-    Eigen::VectorXd d = Eigen::VectorXd::Zero(kUnknowns);
+    Derivatives d = Derivatives::Zero(kUnknowns);
     d[0] = dy[i];
     ya[i] = AD(y[i], d);
   }
@@ -125,7 +125,7 @@ TrimEvaluation evaluate_trim(const eom::Environment& env, const models::F16& f16
   TrimEvaluation out;
   for (int i = 0; i < 3; ++i) {
     out.residual[i] = r[i].value();
-    const Eigen::VectorXd& d = r[i].derivatives();
+    const Derivatives& d = r[i].derivatives();
     for (int j = 0; j < kUnknowns; ++j) out.jacobian(i, j) = d.size() > j ? d[j] : 0.0;
   }
   out.alpha_rad = s.condition.air.alpha_rad.value();

@@ -5,3 +5,7 @@ gtest_discover_tests(test_case_file TEST_PREFIX runner.)
 add_executable(test_output test_output.cpp)
 target_link_libraries(test_output PRIVATE gnomon_runner GTest::gtest_main)
 gtest_discover_tests(test_output TEST_PREFIX runner.)
+
+add_executable(test_jacobian_slices test_jacobian_slices.cpp)
+target_link_libraries(test_jacobian_slices PRIVATE gnomon_runner GTest::gtest_main)
+gtest_discover_tests(test_jacobian_slices TEST_PREFIX runner.)

@@ -93,7 +93,7 @@ TEST(Synthetic, TableGradientAlongEveryAxis) {
   const double x = 0.3, y = 0.7, z = 0.2;
   v[m.index("x")] = AD(x, 3, 0), v[m.index("y")] = AD(y, 3, 1), v[m.index("z")] = AD(z, 3, 2);
   m.evaluate(v);
-  const Eigen::VectorXd d = v[m.index("t")].derivatives();
+  const Derivatives d = v[m.index("t")].derivatives();
   EXPECT_NEAR(d(0), 2 + y * z, 1e-4);
   EXPECT_NEAR(d(1), 3 + x * z, 1e-4);
   EXPECT_NEAR(d(2), 4 + x * y, 1e-4);
