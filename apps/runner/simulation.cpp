@@ -265,12 +265,15 @@ solvers::OdeSystem make_system(const eom::Environment& env,
     }
     return 0;
   };
-  // Structure: r' = v; q' depends on q and omega; everything else may depend on everything.
+  // Structure: r' = v (and, for a CM moving through the body, - C'(w x d): attitude, rates and
+  // the vehicle's states); q' depends on q and omega; everything else may depend on everything.
+  const bool cm_moves = vehicle->cm_moves_in_body();
   for (std::size_t row = 0; row < n; ++row) {
     for (std::size_t col = 0; col < n; ++col) {
       bool nz = true;
       if (row < eom::kVelocity) {
-        nz = col >= eom::kVelocity && col < eom::kVelocity + 3;
+        nz = (col >= eom::kVelocity && col < eom::kVelocity + 3) ||
+             (cm_moves && col >= eom::kQuaternion);
       } else if (row >= eom::kQuaternion && row < eom::kOmega) {
         nz = col >= eom::kQuaternion && col < eom::kRigidBodyStates;
       }

@@ -4,7 +4,7 @@
 // State (SI), in this order:
 //   r      ECI position of the body point that is the CM at the initial vehicle states
 //                                                          [0..2]   m
-//   v      ECI (inertial) velocity of the CM               [3..5]   m/s
+//   v      ECI (inertial) velocity of the body point at the CM [3..5] m/s
 //   q      attitude of the body relative to ECI, scalar 1st [6..9]
 //   omega  body rate relative to ECI, body axes            [10..12] rad/s
 //   then the vehicle's own states (fuel used, integrators of the control law, ...).

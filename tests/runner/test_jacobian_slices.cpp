@@ -3,6 +3,7 @@
 // (53 in all, two slices) whose rates are a known linear chain checks each entry.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -66,6 +67,41 @@ TEST(JacobianSlices, WiderThanTheAdTypeGetsEveryColumn) {
     EXPECT_EQ(jac(static_cast<Eigen::Index>(eom::kPosition) + k,
                   static_cast<Eigen::Index>(eom::kVelocity) + k),
               1.0);
+  }
+}
+
+}  // namespace
+}  // namespace gnomon::runner
+
+namespace gnomon::runner {
+namespace {
+
+// The structure make_system declares (KLU's pattern, the colouring of finite differences) must
+// hold every entry the exact Jacobian can have: checked for every bundled case after 1 s of its
+// own flight, when the aerodynamics, the control laws and a rocket's burn are all active.
+TEST(SystemJacobian, DeclaredStructureCoversEveryNonzero) {
+  for (const auto& [id, title] : bundled_cases()) {
+    SCOPED_TRACE(id);
+    Case flight = load_case(id);
+    flight.end_time_s = std::min(1.0, flight.end_time_s);
+    const auto run = run_case(flight, [](std::span<const double>) {});
+    const Case c = load_case(id);
+    const solvers::OdeSystem sys = make_system(c.environment, c.vehicle);
+    Eigen::MatrixXd jac;
+    ASSERT_EQ(sys.jacobian(run.result.t_final, run.result.y_final, jac), 0);
+    Eigen::MatrixXi declared = Eigen::MatrixXi::Zero(jac.rows(), jac.cols());
+    for (const auto& [row, col] : sys.sparsity) declared(row, col) = 1;
+    int outside = 0;
+    for (Eigen::Index i = 0; i < jac.rows(); ++i) {
+      for (Eigen::Index j = 0; j < jac.cols(); ++j) {
+        if (jac(i, j) != 0.0 && declared(i, j) == 0) {
+          ++outside;
+          ADD_FAILURE() << "d(ydot " << i << ")/d(y " << j << ") = " << jac(i, j)
+                        << " is outside the declared structure";
+        }
+      }
+    }
+    EXPECT_EQ(outside, 0);
   }
 }
 
