@@ -102,15 +102,7 @@ INSTANTIATE_TEST_SUITE_P(Methods, ArkodeTolerance,
                          ::testing::Values(Method::arkode_erk, Method::arkode_esdirk));
 
 std::vector<double> chain_run(LinearSolver ls, JacobianKind jk) {
-  IntegratorOptions o;
-  o.method = Method::arkode_esdirk;
-  o.rtol = 1e-10;
-  o.atol = 1e-12;
-  o.linear_solver = ls;
-  o.jacobian = jk;
-  auto integ = make_integrator(o, test::stiff_chain());
-  std::vector<double> y0(test::kChain, 0.0);
-  return test::trajectory(*integ, y0, {0.01, 0.1, 0.5, 1.0, 2.0, 5.0});
+  return test::stiff_chain_run(Method::arkode_esdirk, ls, jk);
 }
 
 TEST(Esdirk, DenseAndKluAgree) {

@@ -39,28 +39,18 @@ TEST_P(CvodeTolerance, ErrorShrinksWithRtol) {
 INSTANTIATE_TEST_SUITE_P(Methods, CvodeTolerance,
                          ::testing::Values(Method::cvode_bdf, Method::cvode_adams));
 
-std::vector<double> chain_run(Method m, LinearSolver ls, JacobianKind jk) {
-  IntegratorOptions o;
-  o.method = m;
-  o.rtol = 1e-10;
-  o.atol = 1e-12;
-  o.linear_solver = ls;
-  o.jacobian = jk;
-  auto integ = make_integrator(o, test::stiff_chain());
-  std::vector<double> y0(test::kChain, 0.0);
-  return test::trajectory(*integ, y0, {0.01, 0.1, 0.5, 1.0, 2.0, 5.0});
-}
+using test::stiff_chain_run;
 
 TEST(Cvode, DenseAndKluAgree) {
-  const auto dense = chain_run(Method::cvode_bdf, LinearSolver::dense, JacobianKind::ad);
-  const auto klu = chain_run(Method::cvode_bdf, LinearSolver::klu, JacobianKind::ad);
+  const auto dense = stiff_chain_run(Method::cvode_bdf, LinearSolver::dense, JacobianKind::ad);
+  const auto klu = stiff_chain_run(Method::cvode_bdf, LinearSolver::klu, JacobianKind::ad);
   EXPECT_LT(test::max_relative_difference(klu, dense), 1e-9);
 }
 
 TEST(Cvode, AnalyticAndFiniteDifferenceJacobiansAgree) {
-  const auto ad = chain_run(Method::cvode_bdf, LinearSolver::dense, JacobianKind::ad);
-  const auto fd_dense = chain_run(Method::cvode_bdf, LinearSolver::dense, JacobianKind::fd);
-  const auto fd_klu = chain_run(Method::cvode_bdf, LinearSolver::klu, JacobianKind::fd);
+  const auto ad = stiff_chain_run(Method::cvode_bdf, LinearSolver::dense, JacobianKind::ad);
+  const auto fd_dense = stiff_chain_run(Method::cvode_bdf, LinearSolver::dense, JacobianKind::fd);
+  const auto fd_klu = stiff_chain_run(Method::cvode_bdf, LinearSolver::klu, JacobianKind::fd);
   EXPECT_LT(test::max_relative_difference(fd_dense, ad), 1e-8);
   EXPECT_LT(test::max_relative_difference(fd_klu, ad), 1e-8);
 }

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <limits>
 #include <string>
 #include <vector>
 
@@ -13,8 +12,6 @@
 
 namespace gnomon::solvers {
 namespace {
-
-using testing::max_relative_difference;
 
 IntegratorOptions ida_options(double tol) {
   return testing::options(Method::ida, tol);
@@ -106,30 +103,11 @@ TEST(Ida, RigidBodyKeepsUnitQuaternionAndInvariants) {
 }
 
 TEST(Ida, DenseAndKluGiveTheSameTrajectory) {
-  const testing::RigidBody body;
-  const OdeSystem s = body.system();
-  IntegratorOptions dense = ida_options(1e-12);
-  IntegratorOptions klu = dense;
-  klu.linear_solver = LinearSolver::klu;
-  const auto a = run_to(dense, s, testing::RigidBody::initial_state(), 5.0);
-  const auto b = run_to(klu, s, testing::RigidBody::initial_state(), 5.0);
-  EXPECT_LT(max_relative_difference(a, b), 1e-9);
+  testing::expect_dense_and_klu_agree(ida_options(1e-12), 5.0);
 }
 
 TEST(Ida, AnalyticAndFiniteDifferenceJacobiansAgree) {
-  const testing::RigidBody body;
-  const OdeSystem s = body.system();
-  for (LinearSolver ls : {LinearSolver::dense, LinearSolver::klu}) {
-    IntegratorOptions ad = ida_options(1e-12);
-    ad.linear_solver = ls;
-    IntegratorOptions fd = ad;
-    fd.jacobian = JacobianKind::fd;
-    IntegratorStats st_ad, st_fd;
-    const auto a = run_to(ad, s, testing::RigidBody::initial_state(), 5.0, &st_ad);
-    const auto b = run_to(fd, s, testing::RigidBody::initial_state(), 5.0, &st_fd);
-    EXPECT_LT(max_relative_difference(a, b), 1e-8);
-    EXPECT_GT(st_fd.rhs_evals, st_ad.rhs_evals) << "fd must actually difference";
-  }
+  testing::expect_ad_and_fd_agree(ida_options(1e-12), 5.0);
 }
 
 TEST(Ida, BouncingBallLocatesBouncesAnalytically) {
@@ -166,12 +144,7 @@ TEST(Ida, ReinitializeClearsTheStopTime) {
 
 TEST(Ida, NanFromTheModelNamesSolverAndTime) {
   for (int status : {0, -1}) {
-    OdeSystem s = testing::riccati();
-    s.rhs = [status](double t, std::span<const double> y, std::span<double> f) {
-      f[0] = t > 0.5 ? std::numeric_limits<double>::quiet_NaN() : -y[0] * y[0];
-      f[1] = y[0];
-      return t > 0.5 ? status : 0;
-    };
+    const OdeSystem s = testing::riccati_nan_after_half(status);
     auto integ = make_ida_integrator(ida_options(1e-8), s);
     std::vector<double> y = {1.0, 0.0};
     integ->initialize(0.0, y);

@@ -1,6 +1,8 @@
 #pragma once
 // Test problems with known solutions or invariants, shared by the IDA and Radau IIA tests.
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -161,6 +163,44 @@ inline std::vector<double> run_to(const IntegratorOptions& o, const OdeSystem& s
   EXPECT_DOUBLE_EQ(r.t, t_end);
   if (stats) *stats = integ->stats();
   return y;
+}
+
+// The rigid body to t_end with dense and with KLU linear solves: one trajectory.
+inline void expect_dense_and_klu_agree(const IntegratorOptions& dense, double t_end) {
+  const OdeSystem s = RigidBody().system();
+  IntegratorOptions klu = dense;
+  klu.linear_solver = LinearSolver::klu;
+  const auto a = run_to(dense, s, RigidBody::initial_state(), t_end);
+  const auto b = run_to(klu, s, RigidBody::initial_state(), t_end);
+  EXPECT_LT(max_relative_difference(a, b), 1e-9);
+}
+
+// The rigid body to t_end with the exact and the differenced Jacobian, under both linear
+// solvers: one trajectory, and the differencing really happens.
+inline void expect_ad_and_fd_agree(const IntegratorOptions& o, double t_end) {
+  const OdeSystem s = RigidBody().system();
+  for (LinearSolver ls : {LinearSolver::dense, LinearSolver::klu}) {
+    IntegratorOptions ad = o;
+    ad.linear_solver = ls;
+    IntegratorOptions fd = ad;
+    fd.jacobian = JacobianKind::fd;
+    IntegratorStats st_ad, st_fd;
+    const auto a = run_to(ad, s, RigidBody::initial_state(), t_end, &st_ad);
+    const auto b = run_to(fd, s, RigidBody::initial_state(), t_end, &st_fd);
+    EXPECT_LT(max_relative_difference(a, b), 1e-8);
+    EXPECT_GT(st_fd.rhs_evals, st_ad.rhs_evals) << "fd must actually difference";
+  }
+}
+
+// The Riccati problem with a model that breaks after t = 0.5: NaN, and `status` returned.
+inline OdeSystem riccati_nan_after_half(int status) {
+  OdeSystem s = riccati();
+  s.rhs = [status](double t, std::span<const double> y, std::span<double> f) {
+    f[0] = t > 0.5 ? std::numeric_limits<double>::quiet_NaN() : -y[0] * y[0];
+    f[1] = y[0];
+    return t > 0.5 ? status : 0;
+  };
+  return s;
 }
 
 }  // namespace gnomon::solvers::testing

@@ -68,6 +68,20 @@ inline std::vector<double> trajectory(Integrator& integ, std::span<const double>
   return out;
 }
 
+// The stiff chain to t = 5 s with method m, linear solver ls and Jacobian jk, at rtol 1e-10 and
+// atol 1e-12: the states at 0.01, 0.1, 0.5, 1, 2 and 5 s, concatenated.
+inline std::vector<double> stiff_chain_run(Method m, LinearSolver ls, JacobianKind jk) {
+  IntegratorOptions o;
+  o.method = m;
+  o.rtol = 1e-10;
+  o.atol = 1e-12;
+  o.linear_solver = ls;
+  o.jacobian = jk;
+  auto integ = make_integrator(o, stiff_chain());
+  std::vector<double> y0(kChain, 0.0);
+  return trajectory(*integ, y0, {0.01, 0.1, 0.5, 1.0, 2.0, 5.0});
+}
+
 inline double max_relative_difference(const std::vector<double>& a, const std::vector<double>& b) {
   double m = 0.0;
   for (std::size_t i = 0; i < a.size(); ++i) {

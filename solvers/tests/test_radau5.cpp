@@ -11,8 +11,6 @@
 namespace gnomon::solvers {
 namespace {
 
-using testing::max_relative_difference;
-
 IntegratorOptions radau_options(double tol) {
   return testing::options(Method::radau5, tol);
 }
@@ -130,30 +128,11 @@ TEST(Radau5, RigidBodyConservesInvariantsAndReportsQuaternionDrift) {
 }
 
 TEST(Radau5, DenseAndKluGiveTheSameTrajectory) {
-  const testing::RigidBody body;
-  const OdeSystem s = body.system();
-  IntegratorOptions dense = radau_options(1e-10);
-  IntegratorOptions klu = dense;
-  klu.linear_solver = LinearSolver::klu;
-  const auto a = run_to(dense, s, testing::RigidBody::initial_state(), 10.0);
-  const auto b = run_to(klu, s, testing::RigidBody::initial_state(), 10.0);
-  EXPECT_LT(max_relative_difference(a, b), 1e-9);
+  testing::expect_dense_and_klu_agree(radau_options(1e-10), 10.0);
 }
 
 TEST(Radau5, AnalyticAndFiniteDifferenceJacobiansAgree) {
-  const testing::RigidBody body;
-  const OdeSystem s = body.system();
-  for (LinearSolver ls : {LinearSolver::dense, LinearSolver::klu}) {
-    IntegratorOptions ad = radau_options(1e-11);
-    ad.linear_solver = ls;
-    IntegratorOptions fd = ad;
-    fd.jacobian = JacobianKind::fd;
-    IntegratorStats st_ad, st_fd;
-    const auto a = run_to(ad, s, testing::RigidBody::initial_state(), 10.0, &st_ad);
-    const auto b = run_to(fd, s, testing::RigidBody::initial_state(), 10.0, &st_fd);
-    EXPECT_LT(max_relative_difference(a, b), 1e-8);
-    EXPECT_GT(st_fd.rhs_evals, st_ad.rhs_evals) << "fd must actually difference";
-  }
+  testing::expect_ad_and_fd_agree(radau_options(1e-11), 10.0);
 }
 
 }  // namespace

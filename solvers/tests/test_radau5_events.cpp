@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <limits>
 #include <string>
 #include <vector>
 
@@ -14,11 +13,7 @@ namespace gnomon::solvers {
 namespace {
 
 IntegratorOptions radau_options(double tol) {
-  IntegratorOptions o;
-  o.method = Method::radau5;
-  o.rtol = tol;
-  o.atol = tol;
-  return o;
+  return testing::options(Method::radau5, tol);
 }
 
 TEST(Radau5Roots, IllinoisLocatesTheEarliestCrossingAndHonoursDirection) {
@@ -104,12 +99,7 @@ TEST(Radau5Failures, FixedStepTooLargeForNewtonIsOneLineError) {
 
 TEST(Radau5Failures, NanFromTheModelNamesSolverAndTime) {
   for (int status : {0, -1}) {
-    OdeSystem s = testing::riccati();
-    s.rhs = [status](double t, std::span<const double> y, std::span<double> f) {
-      f[0] = t > 0.5 ? std::numeric_limits<double>::quiet_NaN() : -y[0] * y[0];
-      f[1] = y[0];
-      return t > 0.5 ? status : 0;
-    };
+    const OdeSystem s = testing::riccati_nan_after_half(status);
     auto integ = make_radau5_integrator(radau_options(1e-8), s);
     std::vector<double> y = {1.0, 0.0};
     integ->initialize(0.0, y);
