@@ -4,6 +4,7 @@ add_library(gnomon_runner STATIC
   runner/environment_reader.cpp
   runner/output_columns.cpp
   runner/output_file.cpp
+  runner/planet_section.cpp
   runner/simulation.cpp
   runner/f16_builder.cpp
   runner/twostage_builder.cpp

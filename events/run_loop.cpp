@@ -73,9 +73,21 @@ class RunLoop::Pass {
     const double t0 = options_.t0;
     integrator_->initialize(t0, y_);
     observer_(t0, y_, false);
-    // Events scheduled before or at t0 fire at t0, after the first output row.
-    handle_events(t0, {});
-    integrate();
+    // Events scheduled before or at t0 fire at t0, after the first output row, and so do state
+    // events that ask to when their condition already holds.
+    std::vector<int> roots_at_start(num_state_events(), 0);
+    for (std::size_t i = 0; i < num_state_events(); ++i) {
+      const StateEvent& e = loop_.state_events_[i];
+      if (!e.fire_if_past_at_start) continue;
+      const double g0 = e.g(t0, y_);
+      roots_at_start[i] = (e.direction < 0 && g0 < 0.0) || (e.direction > 0 && g0 > 0.0) ? 1 : 0;
+    }
+    handle_events(t0, roots_at_start);
+    if (result_.stopped) {
+      result_.t_final = t0;
+    } else {
+      integrate();
+    }
     result_.y_final = y_;
     result_.stats = integrator_->stats();
     return std::move(result_);
@@ -153,6 +165,11 @@ class RunLoop::Pass {
         handle_events(t, {});
       }
       if (events_here) emit_rows_up_to(t, true);
+      if (result_.stopped) {
+        // The last row is at the stop time itself.
+        if (last_row_t_ != t) observer_(t, y_, false);
+        break;
+      }
       if (result_.log.size() != events_before) restarted = true;
     }
     result_.t_final = t;
@@ -182,6 +199,7 @@ class RunLoop::Pass {
         integrator_->dense_output(out.t, row_);
         observer_(out.t, row_, false);
       }
+      last_row_t_ = out.t;
       ++next_row_;
       any = true;
     }
@@ -250,8 +268,12 @@ class RunLoop::Pass {
       return a.t != b.t ? a.t < b.t : *a.name < *b.name;
     });
     for (const Due& d : due) {
-      EventContext ctx{t, std::span<double>(y_), {}};
+      EventContext ctx{t, std::span<double>(y_), {}, false};
       if (*d.apply) (*d.apply)(ctx);
+      if (ctx.stop && !result_.stopped) {
+        result_.stopped = true;
+        result_.stop_reason = ctx.note;
+      }
       result_.log.push_back({t, *d.name, std::move(ctx.note)});
       ++result_.num_events;
       if (d.state_index >= 0) {
@@ -289,6 +311,7 @@ class RunLoop::Pass {
   RunResult result_;
   std::vector<double> row_ = std::vector<double>(y_.size());  // a row from the dense output
   long next_row_ = 1;                                         // row 0 is t0
+  double last_row_t_ = options_.t0;                           // time of the last row observed
   long steps_since_progress_ = 0;
   double last_progress_t_ = options_.t0;
 };

@@ -47,7 +47,9 @@ def snapshot(argv):
             cases.append(argv[i])
             i += 1
     if not cases:
-        cases = [line.split()[0] for line in run([binary, "list"]).stdout.splitlines() if line]
+        # The check cases: `list` prints them first, then a blank line and the examples.
+        listing = run([binary, "list"]).stdout.split("\n\n")[0]
+        cases = [line.split()[0] for line in listing.splitlines() if line]
     table = {}
     with tempfile.TemporaryDirectory() as tmp:
         for case in cases:

@@ -22,7 +22,7 @@ while [ $# -gt 0 ]; do
   shift
 done
 [ -x "$bin" ] || { echo "r_table.sh: $bin: no gnomon executable (build first, or --bin)" >&2; exit 2; }
-if [ ${#cases[@]} -eq 0 ]; then mapfile -t cases < <("$bin" list | awk '{print $1}'); fi
+if [ ${#cases[@]} -eq 0 ]; then mapfile -t cases < <("$bin" list | awk 'NF == 0 { exit } { print $1 }'); fi
 
 # row CASE SECONDS: one table row from the output of `gnomon validate CASE` on stdin.
 row() {

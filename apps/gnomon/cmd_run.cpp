@@ -136,9 +136,14 @@ int cmd_list(const std::vector<std::string>& args) {
     std::cerr << "gnomon list: takes no arguments\n";
     return 2;
   }
-  for (const auto& [id, title] : runner::bundled_cases()) {
-    std::cout << id << std::string(id.size() < 16 ? 16 - id.size() : 1, ' ') << title << "\n";
-  }
+  const auto print = [](const auto& cases) {
+    for (const auto& [id, title] : cases) {
+      std::cout << id << std::string(id.size() < 16 ? 16 - id.size() : 1, ' ') << title << "\n";
+    }
+  };
+  print(runner::bundled_cases());
+  std::cout << "\nexamples (no participant data):\n";
+  print(runner::example_cases());
   return 0;
 }
 

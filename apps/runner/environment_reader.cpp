@@ -77,8 +77,24 @@ environment::AtmosphereConfig read_atmosphere(const CaseFile& cf) {
     a.model = AtmosphereModel::exponential;
   } else if (name == "table") {
     a.model = AtmosphereModel::table;
+  } else if (name == "none") {
+    a.model = AtmosphereModel::none;
   } else {
-    fail_key(cf, kEnv, "atmosphere", "\"" + name + "\" is not one of us1976, exponential, table");
+    fail_key(cf, kEnv, "atmosphere",
+             "\"" + name + "\" is not one of us1976, exponential, table, none");
+  }
+
+  if (a.model == AtmosphereModel::none) {
+    // Vacuum (docs/planets.md): no parameters.
+    refuse_with(cf, name,
+                {{"density_sl_kg_m3", "exponential"},
+                 {"scale_height", "exponential"},
+                 {"temperature_K", "exponential"},
+                 {"gas_constant_J_kg_K", "exponential"},
+                 {"gamma", "exponential or table"},
+                 {"atmosphere_table", "table"},
+                 {"temperature_offset_K", "us1976"}});
+    return a;
   }
 
   if (a.model == AtmosphereModel::us1976) {

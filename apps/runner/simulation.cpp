@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "apps/runner/environment_reader.hpp"
+#include "apps/runner/planet_section.hpp"
 #include "apps/runner/vehicle_builders.hpp"
 #include "core/geodesy.hpp"
 #include "core/rotation.hpp"
@@ -33,17 +34,21 @@ std::string resolve_case_path(const std::string& id_or_path) {
   const bool looks_like_path =
       id_or_path.find('/') != std::string::npos || id_or_path.ends_with(".case");
   if (!looks_like_path) {
-    const fs::path bundled = fs::path(data_dir()) / "cases" / (id_or_path + ".case");
-    if (fs::is_regular_file(bundled, ec)) return bundled.string();
+    // Check cases first, then the examples (cases beyond NASA's, with no participants).
+    for (const char* sub : {"cases", "cases/examples"}) {
+      const fs::path bundled = fs::path(data_dir()) / sub / (id_or_path + ".case");
+      if (fs::is_regular_file(bundled, ec)) return bundled.string();
+    }
     throw CaseError(id_or_path +
                     ": no bundled case of that name and no such file (see `gnomon list`)");
   }
   throw CaseError(id_or_path + ": no such case file");
 }
 
-std::vector<std::pair<std::string, std::string>> bundled_cases() {
+namespace {
+
+std::vector<std::pair<std::string, std::string>> cases_in(const fs::path& dir) {
   std::vector<std::pair<std::string, std::string>> out;
-  const fs::path dir = fs::path(data_dir()) / "cases";
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     if (entry.path().extension() != ".case") continue;
@@ -57,6 +62,16 @@ std::vector<std::pair<std::string, std::string>> bundled_cases() {
   }
   std::sort(out.begin(), out.end());
   return out;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> bundled_cases() {
+  return cases_in(fs::path(data_dir()) / "cases");
+}
+
+std::vector<std::pair<std::string, std::string>> example_cases() {
+  return cases_in(fs::path(data_dir()) / "cases" / "examples");
 }
 
 namespace {
@@ -204,10 +219,15 @@ Case load_case(const std::string& id_or_path) {
     throw CaseError(c.path + ": [case]: output_interval must be positive");
   }
   c.environment = read_environment(cf);
+  c.environment.planet = read_planet(cf, c.notes);
   c.initial = read_initial(cf);
+  // The flat figure is the tangent plane at the initial point.
+  c.environment.planet.figure.origin_latitude_rad = c.initial.latitude_rad;
+  c.environment.planet.figure.origin_longitude_rad = c.initial.longitude_rad;
   read_solver(cf, c.solver);
   c.vehicle = build_vehicle(cf, c);
   c.time_events = read_events(cf, *c.vehicle);
+  c.stops = read_stop(cf, *c.vehicle, c.environment.planet);
   cf.check_all_used();
   return c;
 }
@@ -334,11 +354,47 @@ void add_vehicle_events(events::RunLoop& loop, const std::shared_ptr<models::Veh
   }
 }
 
+// Each stop condition is a state event on its output column, found by root finding like every
+// other; its handler ends the run. A condition that already holds at t = 0 stops the run there.
+void add_stop_events(events::RunLoop& loop, const Case& c) {
+  if (c.stops.empty()) return;
+  // One row buffer for all conditions; the run loop evaluates them one after another.
+  struct Work {
+    std::vector<double> row;
+    std::vector<double> ydot;
+  };
+  auto work = std::make_shared<Work>();
+  work->row.resize(num_output_columns(*c.vehicle));
+  const eom::Environment env = c.environment;
+  const std::shared_ptr<const models::Vehicle> vehicle = c.vehicle;
+  for (const StopCondition& stop : c.stops) {
+    events::StateEvent se;
+    se.name = "stop";
+    se.direction = stop.direction;
+    se.once = true;
+    se.fire_if_past_at_start = true;
+    se.g = [work, env, vehicle, stop](double t, std::span<const double> y) {
+      work->ydot.resize(y.size());
+      eom::Snapshot<double> s;
+      eom::derivatives(env, *vehicle, t, y, std::span<double>(work->ydot), s);
+      fill_nasa_columns(t, s, work->row);
+      vehicle->extra_columns(s.condition,
+                             std::span<double>(work->row).subspan(nasa_columns().size()));
+      return work->row[stop.column] - stop.threshold_si;
+    };
+    se.apply = [reason = stop.reason](events::EventContext& ctx) {
+      ctx.note = reason;
+      ctx.stop = true;
+    };
+    loop.add_state_event(std::move(se));
+  }
+}
+
 }  // namespace
 
 RunSummary run_case(Case& c, const RowSink& sink) {
   const auto start = std::chrono::steady_clock::now();
-  std::vector<double> y0 = eom::initial_state(c.initial, *c.vehicle);
+  std::vector<double> y0 = eom::initial_state(c.initial, *c.vehicle, c.environment.planet);
   const environment::Turbulence& turbulence = c.environment.turbulence;
   const std::size_t turbulence_offset = y0.size();
   if (turbulence.active()) {
@@ -368,6 +424,7 @@ RunSummary run_case(Case& c, const RowSink& sink) {
     loop.add_time_event(std::move(te));
   }
   add_vehicle_events(loop, c.vehicle);
+  add_stop_events(loop, c);
   if (turbulence.active()) {
     events::PiecewiseNoise noise;
     noise.name = "turbulence_sample";

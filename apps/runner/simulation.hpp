@@ -10,6 +10,7 @@
 
 #include "apps/runner/case_file.hpp"
 #include "apps/runner/output_columns.hpp"
+#include "apps/runner/planet_section.hpp"
 #include "events/run_loop.hpp"
 #include "models/eom/initial_state.hpp"
 #include "models/eom/rigid_body.hpp"
@@ -42,15 +43,18 @@ struct Case {
   std::shared_ptr<models::Vehicle> vehicle;
   solvers::IntegratorOptions solver;
   std::vector<CaseTimeEvent> time_events;
-  std::vector<std::string> notes;  // printed with the summary (trim results, ...)
+  std::vector<StopCondition> stops;  // [stop]
+  std::vector<std::string> notes;    // printed with the summary (trim results, ...)
 };
 
 // Where bundled cases and models live (GNOMON_DATA_DIR overrides the compiled-in source dir).
 std::string data_dir();
-// A bundled id ("atmos_01") or a path to a case file -> the path.
+// A bundled id ("atmos_01", "moon_shot") or a path to a case file -> the path.
 std::string resolve_case_path(const std::string& id_or_path);
-// Bundled case ids with their titles, sorted.
+// The NASA check cases (cases/*.case), ids with their titles, sorted.
 std::vector<std::pair<std::string, std::string>> bundled_cases();
+// The examples beyond the check cases (cases/examples/*.case), which have no participants.
+std::vector<std::pair<std::string, std::string>> example_cases();
 
 // Reads and checks a case file completely (unknown keys are errors), building the vehicle.
 Case load_case(const std::string& id_or_path);

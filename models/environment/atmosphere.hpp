@@ -75,7 +75,8 @@ inline const LayerBases& layer_bases() {
 //           and above 86 km the dynamic pressure of the one case that gets there (case 17)
 //           is below 1 Pa (models/vehicles/twostage.md gives the measured effect).
 //   exponential, table   see atmosphere_exponential.hpp and atmosphere_table.hpp.
-enum class AtmosphereModel { us1976, exponential, table };
+//   none    vacuum: the equations of motion skip the atmosphere (models/eom/rigid_body.hpp).
+enum class AtmosphereModel { us1976, exponential, table, none };
 
 // Evaluated at the geodetic altitude through the geopotential altitude (r0 = 6356.766 km). Below
 // 0 m the first layer simply continues (the cases dip below sea level only transiently).

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/figure.hpp"
 #include "core/geodesy.hpp"
 #include "core/rotation.hpp"
 #include "core/wgs84.hpp"
@@ -9,11 +10,14 @@
 
 namespace gnomon::eom {
 
-std::vector<double> initial_state(const InitialCondition& ic, const models::Vehicle& vehicle) {
-  const Vec3<double> r = ecef_from_geodetic(ic.latitude_rad, ic.longitude_rad, ic.altitude_m);
+std::vector<double> initial_state(const InitialCondition& ic, const models::Vehicle& vehicle,
+                                  const environment::Planet& planet) {
+  const Figure& figure = planet.figure;
+  const Vec3<double> r =
+      fixed_from_position(figure, ic.latitude_rad, ic.longitude_rad, ic.altitude_m);
   // At t = 0 ECI coincides with ECEF.
-  const Mat3<double> c_ned_ecef = ned_from_ecef(ic.latitude_rad, ic.longitude_rad);
-  const Vec3<double> omega_earth(0.0, 0.0, wgs84::omega_earth);
+  const Mat3<double> c_ned_ecef = ned_from_fixed(figure, ic.latitude_rad, ic.longitude_rad);
+  const Vec3<double> omega_earth(0.0, 0.0, planet.rotation_rate_rad_s);
   const Vec3<double> v = c_ned_ecef.transpose() * ic.velocity_ned_m_s + omega_earth.cross(r);
   const Mat3<double> c_body_ned =
       dcm_from_euler_zyx(ic.euler_rad[0], ic.euler_rad[1], ic.euler_rad[2]);
@@ -34,13 +38,9 @@ std::vector<double> initial_state(const InitialCondition& ic, const models::Vehi
       // keeps it pointing north. The wander-azimuth frame keeps only the horizontal part, so
       // a body at rest in it flies a straight (geodesic) level path; at rest in NED it would
       // follow its latitude circle, which near a pole is a turn (docs/conventions.md).
-      const double lat = ic.latitude_rad, h = ic.altitude_m;
-      const Vec3<double>& vn = ic.velocity_ned_m_s;
-      const double rn = prime_vertical_radius(lat) + h;
-      const double rm = meridian_radius(lat) + h;
-      const bool heading_keeping = ic.body_rate_frame == InitialCondition::RateFrame::ned;
-      const Vec3<double> transport(vn.y() / rn, -vn.x() / rm,
-                                   heading_keeping ? -vn.y() * std::tan(lat) / rn : 0.0);
+      Vec3<double> transport =
+          transport_rate_ned(figure, ic.latitude_rad, ic.altitude_m, ic.velocity_ned_m_s);
+      if (ic.body_rate_frame != InitialCondition::RateFrame::ned) transport.z() = 0.0;
       w += c_body_eci * omega_earth + c_body_ned * transport;
       break;
     }

@@ -190,21 +190,27 @@ void TwoStageRocket::compute(const FlightCondition<T>& fc, VehicleLoads<T>& out)
   AeroCoefficients<T> coeff;
   if constexpr (std::is_same_v<T, double>) {
     mp = inertia_ports_.mass.read(inertia_work(x));
-    aero_ports_.feed(fc.air, aero_work_);
-    aero_.evaluate(aero_work_);
-    coeff = aero_ports_.read(aero_work_);
+    if (!fc.air.vacuum) {
+      aero_ports_.feed(fc.air, aero_work_);
+      aero_.evaluate(aero_work_);
+      coeff = aero_ports_.read(aero_work_);
+    }
   } else {
     std::vector<T> iv(inertia_start_.begin(), inertia_start_.end());
     evaluate_inertia(x, iv);
     mp = inertia_ports_.mass.read(iv);
-    std::vector<T> av(aero_start_.begin(), aero_start_.end());
-    aero_ports_.feed(fc.air, av);
-    aero_.evaluate(av);
-    coeff = aero_ports_.read(av);
+    if (!fc.air.vacuum) {
+      std::vector<T> av(aero_start_.begin(), aero_start_.end());
+      aero_ports_.feed(fc.air, av);
+      aero_.evaluate(av);
+      coeff = aero_ports_.read(av);
+    }
   }
   out.mass_kg = mp.mass_kg;
   out.inertia_kg_m2 = mp.inertia_kg_m2;
-  aero_loads(fc.air, coeff, geometry_, mp.cm_wrt_mrc_m, out.aero_force_N, out.aero_moment_Nm);
+  if (!fc.air.vacuum) {
+    aero_loads(fc.air, coeff, geometry_, mp.cm_wrt_mrc_m, out.aero_force_N, out.aero_moment_Nm);
+  }
 }
 
 template void TwoStageRocket::compute(const FlightCondition<double>&, VehicleLoads<double>&) const;
