@@ -7,7 +7,7 @@ without_wall_time() { sed -E 's/\|[^|]*\|$/|/'; }
 readme=$(sed -n '/^<!-- r-table -->$/,/^<!-- \/r-table -->$/p' "$root/README.md" | grep '^|' | without_wall_time)
 printed=$(bash "$root/scripts/r_table.sh" --print --bin "$GNOMON") || { echo "FAIL: r_table.sh --print exited $?"; exit 1; }
 printed=$(printf '%s\n' "$printed" | without_wall_time)
-cases=$("$GNOMON" list | wc -l)
+cases=$("$GNOMON" list | awk 'NF == 0 { exit } { n++ } END { print n }')
 rows=$(($(printf '%s\n' "$printed" | wc -l) - 2))
 [ "$rows" -eq "$cases" ] || { echo "FAIL: r_table.sh printed $rows rows for $cases cases"; exit 1; }
 if [ -z "$readme" ]; then echo "FAIL: README.md has no table between <!-- r-table --> markers"; exit 1; fi
