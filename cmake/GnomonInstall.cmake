@@ -10,8 +10,8 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(gnomon_exported_libraries gnomon_core gnomon_environment gnomon_dml gnomon_vehicles
-    gnomon_eom gnomon_trim gnomon_solvers gnomon_events gnomon_validation gnomon_runner
-    gnomon_harness)
+    gnomon_eom gnomon_trim gnomon_solvers gnomon_simulator gnomon_validation gnomon_scenario
+    gnomon_studies)
 foreach(lib IN LISTS gnomon_exported_libraries)
   string(REPLACE "gnomon_" "" export_name ${lib})
   set_target_properties(${lib} PROPERTIES EXPORT_NAME ${export_name})

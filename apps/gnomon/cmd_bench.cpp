@@ -7,14 +7,14 @@
 
 #include "apps/gnomon/commands.hpp"
 #include "apps/gnomon/solver_options.hpp"
-#include "apps/harness/bench_loop.hpp"
-#include "apps/harness/bench_output.hpp"
-#include "apps/harness/format.hpp"
-#include "apps/harness/gnuplot.hpp"
-#include "apps/harness/number_list.hpp"
-#include "apps/harness/progress.hpp"
-#include "apps/runner/output_file.hpp"
+#include "simulator/output_file.hpp"
 #include "solvers/registry.hpp"
+#include "studies/bench_loop.hpp"
+#include "studies/bench_output.hpp"
+#include "studies/format.hpp"
+#include "studies/gnuplot.hpp"
+#include "studies/number_list.hpp"
+#include "studies/progress.hpp"
 
 namespace po = boost::program_options;
 
@@ -45,8 +45,7 @@ harness::BenchSpec read_spec(const po::variables_map& vm) {
   for (const char* name : {"linear-solver", "jacobian"}) {
     if (vm.count(name)) solver_vm.insert({name, vm[name]});
   }
-  runner::Case probe;
-  apply_solver_options(solver_vm, probe);
+  const simulator::Scenario probe = with_solver_options(solver_vm, simulator::Scenario{});
   if (vm.count("linear-solver")) spec.linear_solver = probe.solver.linear_solver;
   if (vm.count("jacobian")) spec.jacobian = probe.solver.jacobian;
 

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "apps/gnomon/commands.hpp"
-#include "apps/harness/csv_writer.hpp"
-#include "apps/harness/gnuplot.hpp"
 #include "models/dml/model.hpp"
+#include "studies/csv_writer.hpp"
+#include "studies/gnuplot.hpp"
 
 namespace gnomon::cli {
 

@@ -4,7 +4,8 @@
 #include "apps/gnomon/commands.hpp"
 #include "apps/gnomon/run_support.hpp"
 #include "apps/gnomon/solver_options.hpp"
-#include "apps/runner/output_file.hpp"
+#include "simulator/output_columns.hpp"
+#include "simulator/output_file.hpp"
 
 namespace po = boost::program_options;
 
@@ -45,12 +46,11 @@ int cmd_run(const std::vector<std::string>& args) {
     std::cerr << "gnomon run: --units: \"" << u << "\" is not nasa or si\n";
     return 2;
   }
-  runner::Case c;
+  simulator::Scenario c;
   ViewOptions view_options;
   try {
     view_options = read_view_options(vm);
-    c = runner::load_case(vm["case"].as<std::string>());
-    apply_solver_options(vm, c);
+    c = with_solver_options(vm, load_case_with_overrides(vm, vm["case"].as<std::string>()));
   } catch (const std::exception& e) {
     std::cerr << "gnomon run: " << e.what() << "\n";
     return 2;
@@ -75,10 +75,10 @@ int cmd_run(const std::vector<std::string>& args) {
   std::string text;
   runner::append_csv_header(text, runner::column_names(units, c.vehicle->extra_column_names()));
   std::vector<double> converted, last;
-  runner::RunSummary summary;
+  simulator::RunSummary summary;
   std::size_t summary_rows = 0;
   // Every row goes to the CSV and to the views (exports, live stream).
-  const runner::RowSink csv_sink = [&](std::span<const double> row) {
+  const simulator::RowSink csv_sink = [&](std::span<const double> row) {
     converted.resize(row.size());
     for (std::size_t i = 0; i < row.size(); ++i) {
       converted[i] = row[i] * runner::to_output_units(i, units);
@@ -92,7 +92,7 @@ int cmd_run(const std::vector<std::string>& args) {
     }
   };
   try {
-    summary = runner::run_case(c, [&](std::span<const double> row) {
+    summary = simulator::run(c, [&](std::span<const double> row) {
       if (interrupted()) throw Interrupted();
       csv_sink(row);
       run_views->add_row(row);
@@ -125,6 +125,9 @@ int cmd_run(const std::vector<std::string>& args) {
   if (!vm.count("quiet")) {
     print_summary(std::cout, c, summary, last);
     std::cout << "  wrote " << path << "\n";
+    if (c.trim) {
+      for (const auto& n : trim_notes(*c.trim)) std::cout << "  " << n << "\n";
+    }
     for (const auto& n : c.notes) std::cout << "  " << n << "\n";
   }
   if (vm.count("stats")) print_stats_json(std::cout, c, summary);

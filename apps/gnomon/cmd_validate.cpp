@@ -6,13 +6,13 @@
 #include "apps/gnomon/commands.hpp"
 #include "apps/gnomon/run_support.hpp"
 #include "apps/gnomon/solver_options.hpp"
-#include "apps/harness/format.hpp"
-#include "apps/harness/gnuplot.hpp"
-#include "apps/harness/number_list.hpp"
-#include "apps/harness/progress.hpp"
-#include "apps/harness/validation_report.hpp"
-#include "apps/runner/output_file.hpp"
-#include "apps/runner/validate_case.hpp"
+#include "scenario/validate_case.hpp"
+#include "simulator/output_file.hpp"
+#include "studies/format.hpp"
+#include "studies/gnuplot.hpp"
+#include "studies/number_list.hpp"
+#include "studies/progress.hpp"
+#include "studies/validation_report.hpp"
 #include "validation/compare.hpp"
 #include "validation/reference.hpp"
 #include "validation/table.hpp"
@@ -172,8 +172,8 @@ int cmd_validate(const std::vector<std::string>& args) {
   std::string ref_id;
   std::vector<validation::Table> participants;
   try {
-    runner::Case c = runner::load_case(vm["case"].as<std::string>());
-    apply_solver_options(vm, c);
+    const simulator::Scenario c =
+        with_solver_options(vm, load_case_with_overrides(vm, vm["case"].as<std::string>()));
     ref_id = vm.count("reference") ? vm["reference"].as<std::string>() : c.reference_id;
     participants = runner::participants(ref_id);
     if (vm.count("input")) {

@@ -1,4 +1,5 @@
 #include "apps/gnomon/run_support.hpp"
+#include "simulator/output_columns.hpp"
 
 #include "views/track.hpp"
 
@@ -8,9 +9,9 @@
 #include <cstdio>
 #include <ostream>
 
-#include "apps/harness/stats_json.hpp"
-#include "apps/runner/output_file.hpp"
 #include "core/units.hpp"
+#include "simulator/output_file.hpp"
+#include "studies/stats_json.hpp"
 #include "views/time_format.hpp"
 
 namespace gnomon::cli {
@@ -28,7 +29,7 @@ bool interrupted() {
   return g_interrupted.load();
 }
 
-void print_summary(std::ostream& os, const runner::Case& c, const runner::RunSummary& s,
+void print_summary(std::ostream& os, const simulator::Scenario& c, const simulator::RunSummary& s,
                    std::span<const double> row) {
   // Column positions in nasa_columns(): time 0, alt 13, lon 14, lat 15, TAS 36.
   char buf[512];
@@ -49,7 +50,8 @@ void print_summary(std::ostream& os, const runner::Case& c, const runner::RunSum
   }
 }
 
-void print_stats_json(std::ostream& os, const runner::Case& c, const runner::RunSummary& s) {
+void print_stats_json(std::ostream& os, const simulator::Scenario& c,
+                      const simulator::RunSummary& s) {
   harness::JsonWriter j;
   j.begin_object();
   j.key("case");
@@ -69,7 +71,8 @@ void print_stats_json(std::ostream& os, const runner::Case& c, const runner::Run
   os << j.str() << "\n";
 }
 
-void print_solver_warnings(std::ostream& os, const runner::Case& c, const runner::RunSummary& s) {
+void print_solver_warnings(std::ostream& os, const simulator::Scenario& c,
+                           const simulator::RunSummary& s) {
   const auto& st = s.result.stats;
   if (st.solver_warnings == 0) return;
   os << "gnomon run: " << c.id << ": warning: " << solvers::method_name(c.solver.method)
@@ -77,7 +80,29 @@ void print_solver_warnings(std::ostream& os, const runner::Case& c, const runner
      << ", the first: " << st.first_solver_warning << "\n";
 }
 
-void write_event_log(runner::AtomicOutputFile& f, const runner::RunSummary& s) {
+namespace {
+std::string line(const char* f, double a, double b = 0, double c = 0, double d = 0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, f, a, b, c, d);
+  return buf;
+}
+}  // namespace
+
+std::vector<std::string> trim_notes(const simulator::TrimResult& t) {
+  // The iteration count is an int: it must not go through line()'s doubles.
+  return {line("trim: pitch %.6f deg (alpha %.6f deg), ", t.pitch_rad / units::deg,
+               t.alpha_rad / units::deg) +
+              std::to_string(t.iterations) + " Newton iterations",
+          line("trim: long stick %.6f (elevator %.4f deg), throttle %.4f %% (thrust "
+               "%.1f lbf)",
+               t.long_stick, t.elevator_deg, 100.0 * t.throttle, t.thrust_N / units::lbf),
+          line("trim: %.4f KEAS, %.4f KTAS, mach %.5f", t.equivalent_airspeed_m_s / units::knot,
+               t.true_airspeed_m_s / units::knot, t.mach),
+          line("trim: residual u' %.2e, w' %.2e m/s2, q' %.2e rad/s2", t.residual[0], t.residual[1],
+               t.residual[2])};
+}
+
+void write_event_log(runner::AtomicOutputFile& f, const simulator::RunSummary& s) {
   f.write("time_s,event,change\n");
   char buf[64];
   for (const auto& e : s.result.log) {
@@ -145,11 +170,17 @@ ViewOptions read_view_options(const po::variables_map& vm) {
   return o;
 }
 
-views::CentralBody central_body(const runner::Case&) {
-  return views::CentralBody{};
+views::CentralBody central_body(const simulator::Scenario& c) {
+  const environment::Planet& p = c.environment.planet;
+  // KML's coordinates are WGS-84's: only an Earth drawn on that ellipsoid matches them.
+  if (p.preset == "wgs84" && p.figure.shape == Shape::ellipsoid) return views::CentralBody{};
+  const char* shape = p.figure.shape == Shape::flat     ? "flat"
+                      : p.figure.shape == Shape::sphere ? "sphere"
+                                                        : "ellipsoid";
+  return views::CentralBody{p.preset + " (" + shape + ")", false};
 }
 
-RunViews::RunViews(const ViewOptions& options, const runner::Case& c,
+RunViews::RunViews(const ViewOptions& options, const simulator::Scenario& c,
                    std::vector<std::string> si_columns, std::ostream& warn) {
   record_.name = c.id;
   record_.title = c.title;
@@ -174,7 +205,7 @@ void RunViews::add_row(std::span<const double> row_si) {
   if (stream_) stream_->send_row(row_si);
 }
 
-void RunViews::finish(const runner::RunSummary& summary) {
+void RunViews::finish(const simulator::RunSummary& summary) {
   if (files_.empty()) return;
   for (const auto& e : summary.result.log) record_.events.push_back({e.t, e.name, e.note});
   for (auto& [format, file] : files_) {

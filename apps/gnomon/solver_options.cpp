@@ -23,10 +23,33 @@ void add_solver_options(po::options_description& desc) {
       "linear-solver", po::value<std::string>(), "dense | klu")(
       "jacobian", po::value<std::string>(), "ad | fd")("end", po::value<double>(),
                                                        "end time [s] instead of the case's")(
-      "output-interval", po::value<double>(), "output interval [s] (default 0.1)");
+      "output-interval", po::value<double>(), "output interval [s] (default 0.1)")(
+      "set", po::value<std::vector<std::string>>()->composing(),
+      "SECTION.KEY=VALUE: a case-file value, checked as the file's own (repeatable; "
+      "e.g. --set initial.altitude_ft=31000)");
 }
 
-void apply_solver_options(const po::variables_map& vm, runner::Case& c) {
+std::vector<runner::Override> read_overrides(const po::variables_map& vm) {
+  std::vector<runner::Override> out;
+  if (!vm.count("set")) return out;
+  for (const std::string& s : vm["set"].as<std::vector<std::string>>()) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw std::invalid_argument("--set: \"" + s + "\" is not SECTION.KEY=VALUE");
+    }
+    out.push_back(runner::Override{s.substr(0, eq), s.substr(eq + 1)});
+  }
+  return out;
+}
+
+simulator::Scenario load_case_with_overrides(const po::variables_map& vm,
+                                             const std::string& id_or_path) {
+  return runner::build_scenario(runner::parse_case(id_or_path, read_overrides(vm)));
+}
+
+simulator::Scenario with_solver_options(const po::variables_map& vm,
+                                        const simulator::Scenario& scenario) {
+  simulator::Scenario c = scenario;
   auto& o = c.solver;
   const auto positive = [&](const char* name) {
     const double x = vm[name].as<double>();
@@ -81,6 +104,7 @@ void apply_solver_options(const po::variables_map& vm, runner::Case& c) {
   if (c.end_time_s / c.output_interval_s > kMaxRows) {
     throw std::invalid_argument("end time / output interval would write more than 2e7 rows");
   }
+  return c;
 }
 
 po::variables_map parse_command(const std::vector<std::string>& args,

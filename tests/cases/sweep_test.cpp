@@ -11,7 +11,7 @@
 #include <tuple>
 #include <vector>
 
-#include "apps/runner/validate_case.hpp"
+#include "scenario/validate_case.hpp"
 #include "tests/support/methods.hpp"
 
 namespace gnomon::runner {
@@ -37,13 +37,13 @@ const std::vector<std::string>& default_outside(const std::string& id) {
   static std::map<std::string, std::vector<std::string>> cache;
   auto it = cache.find(id);
   if (it == cache.end()) {
-    Case c = load_case(id);
+    simulator::Scenario c = load_case(id);
     it = cache.emplace(id, outside_key_columns(validate_case(c))).first;
   }
   return it->second;
 }
 
-void expect_default_verdict(Case& c) {
+void expect_default_verdict(simulator::Scenario& c) {
   const validation::Report r = validate_case(c);
   std::ostringstream os;
   validation::print_report(os, r);
@@ -53,7 +53,7 @@ void expect_default_verdict(Case& c) {
 class EverySolver : public ::testing::TestWithParam<std::tuple<std::string, solvers::Method>> {};
 
 TEST_P(EverySolver, DefaultVerdict) {
-  Case c = load_case(std::get<0>(GetParam()));
+  simulator::Scenario c = load_case(std::get<0>(GetParam()));
   c.solver.method = std::get<1>(GetParam());
   expect_default_verdict(c);
 }
@@ -72,7 +72,7 @@ class Tolerance : public ::testing::TestWithParam<std::tuple<std::string, double
 // not a knife edge. (At 1e-10 the sphere cases 1 and 6 leave the envelope: their participants
 // agree on altitude to a few thousandths of a foot.)
 TEST_P(Tolerance, DefaultVerdict) {
-  Case c = load_case(std::get<0>(GetParam()));
+  simulator::Scenario c = load_case(std::get<0>(GetParam()));
   c.solver.rtol = std::get<1>(GetParam());
   expect_default_verdict(c);
 }

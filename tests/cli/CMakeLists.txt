@@ -23,3 +23,6 @@ add_test(NAME readme.outputs
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/readme_outputs.py
                  --build ${PROJECT_BINARY_DIR} --check ${PROJECT_SOURCE_DIR}/README.md)
 set_tests_properties(readme.outputs PROPERTIES TIMEOUT 300)
+add_test(NAME cli.set_option
+         COMMAND ${CMAKE_COMMAND} -E env GNOMON=$<TARGET_FILE:gnomon>
+                 bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_set.sh)

@@ -8,7 +8,7 @@ target_compile_definitions(f16_vehicle_test PRIVATE
 gtest_discover_tests(f16_vehicle_test TEST_PREFIX "f16.")
 
 add_executable(f16_cases_test f16_cases_test.cpp)
-target_link_libraries(f16_cases_test PRIVATE gnomon_runner GTest::gtest_main)
+target_link_libraries(f16_cases_test PRIVATE gnomon_scenario GTest::gtest_main)
 target_compile_definitions(f16_cases_test PRIVATE GNOMON_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 gtest_discover_tests(f16_cases_test TEST_PREFIX "f16." DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 600)

@@ -10,8 +10,8 @@
 #include <regex>
 #include <sstream>
 
-#include "apps/harness/validation_report.hpp"
-#include "apps/runner/validate_case.hpp"
+#include "scenario/validate_case.hpp"
+#include "studies/validation_report.hpp"
 
 namespace gnomon::harness {
 namespace {
@@ -68,7 +68,7 @@ TEST_F(Report, RValuesMatchCompare) {
   }
   std::size_t expected = 0;
   for (const std::string id : {"atmos_01", "atmos_02"}) {
-    runner::Case c = runner::load_case(id);
+    simulator::Scenario c = runner::load_case(id);
     const auto direct = runner::validate_case(c);
     EXPECT_TRUE(direct.inside());
     for (const auto& col : direct.columns) {

@@ -11,9 +11,9 @@ namespace gnomon::planet_test {
 namespace {
 
 CaseRun run_bundled(const std::string& id) {
-  runner::Case c = runner::load_case(id);
+  simulator::Scenario c = runner::load_case(id);
   CaseRun r;
-  r.summary = runner::run_case(
+  r.summary = simulator::run(
       c, [&](std::span<const double> row) { r.rows.emplace_back(row.begin(), row.end()); });
   return r;
 }

@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "apps/runner/simulation.hpp"
+#include "scenario/scenario_builder.hpp"
+#include "simulator/output_columns.hpp"
+#include "simulator/run.hpp"
 
 namespace gnomon::planet_test {
 
@@ -23,7 +25,7 @@ inline std::size_t column(const std::string& si_name) {
 
 struct CaseRun {
   std::vector<std::vector<double>> rows;  // SI
-  runner::RunSummary summary;
+  simulator::RunSummary summary;
   double at(std::size_t row, const std::string& si_name) const {
     return rows[row][column(si_name)];
   }
@@ -39,10 +41,10 @@ inline std::string write_case(const std::string& name, const std::string& text) 
 
 inline CaseRun run_text(const std::string& name, const std::string& text,
                         std::optional<solvers::Method> method = {}) {
-  runner::Case c = runner::load_case(write_case(name, text));
+  simulator::Scenario c = runner::load_case(write_case(name, text));
   if (method) c.solver.method = *method;
   CaseRun r;
-  r.summary = runner::run_case(
+  r.summary = simulator::run(
       c, [&](std::span<const double> row) { r.rows.emplace_back(row.begin(), row.end()); });
   return r;
 }

@@ -1,4 +1,4 @@
-#include "apps/runner/case_file.hpp"
+#include "scenario/case_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -95,6 +95,57 @@ TEST(CaseFile, MissingFile) {
   } catch (const CaseError& e) {
     EXPECT_STREQ(e.what(), "/nonexistent/atmos.case: no such case file");
   }
+}
+
+// Values set from outside (--set, Monte Carlo, Python) replace the file's, in any unit, and are
+// checked as the file's own; errors name the setting instead of a line.
+TEST(CaseFileSet, ReplacesTheQuantityInAnyUnit) {
+  CaseFile cf = CaseFile::parse("[initial]\naltitude_m = 100\nlatitude_deg = 10\n", "x.case");
+  cf.set("initial.altitude_ft", "1000", "initial.altitude_ft = 1000");
+  EXPECT_DOUBLE_EQ(*cf.quantity("initial", "altitude", Dimension::length), 1000 * units::ft);
+  EXPECT_DOUBLE_EQ(*cf.quantity("initial", "latitude", Dimension::angle), 10 * units::deg);
+  EXPECT_NO_THROW(cf.check_all_used());
+}
+
+TEST(CaseFileSet, AddsSectionsAndNamedEventKeys) {
+  CaseFile cf = CaseFile::parse("[event step]\ntime_s = 1\nthrottle = 0.5\n", "x.case");
+  cf.set("solver.rtol", "1e-8", "solver.rtol = 1e-8");
+  cf.set("event.step.throttle", "0.75", "event.step.throttle = 0.75");
+  EXPECT_TRUE(cf.has_section("solver"));
+  EXPECT_DOUBLE_EQ(*cf.number("solver", "rtol"), 1e-8);
+  EXPECT_DOUBLE_EQ(*cf.number("event", "throttle", "step"), 0.75);
+  // A different key with a unit is not the same quantity: altitude_command_ft stays.
+  CaseFile cf2 = CaseFile::parse("[vehicle]\naltitude_command_ft = 5\n", "x.case");
+  cf2.set("vehicle.altitude_ft", "1", "vehicle.altitude_ft = 1");
+  EXPECT_DOUBLE_EQ(*cf2.quantity("vehicle", "altitude_command", Dimension::length), 5 * units::ft);
+}
+
+TEST(CaseFileSet, ErrorsNameTheSetting) {
+  CaseFile cf = CaseFile::parse("[initial]\naltitude_ft = 1\n", "x.case");
+  cf.set("initial.altitude_ft", "high", "initial.altitude_ft = high");
+  try {
+    cf.quantity("initial", "altitude", Dimension::length);
+    FAIL() << "no error";
+  } catch (const CaseError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "x.case: initial.altitude_ft = high: \"high\" is not a finite number");
+  }
+  const auto set_error = [&](const std::string& name, const std::string& value) {
+    try {
+      cf.set(name, value, name + " = " + value);
+    } catch (const CaseError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(set_error("altitude_ft", "1"),
+            "x.case: altitude_ft = 1: \"altitude_ft\" is not SECTION.KEY (for example "
+            "initial.altitude_ft)");
+  EXPECT_EQ(set_error("event.throttle", "1"),
+            "x.case: event.throttle = 1: \"event.throttle\" is not event.NAME.KEY");
+  EXPECT_EQ(set_error("initial.altitude_ft", " "), "x.case: initial.altitude_ft =  : empty value");
+  EXPECT_EQ(set_error("initial.alt itude", "1"),
+            "x.case: initial.alt itude = 1: \"initial.alt itude\" is not a valid parameter name");
 }
 
 }  // namespace

@@ -9,7 +9,9 @@
 #include <tuple>
 #include <vector>
 
-#include "apps/runner/simulation.hpp"
+#include "scenario/scenario_builder.hpp"
+#include "simulator/output_columns.hpp"
+#include "simulator/run.hpp"
 #include "tests/support/methods.hpp"
 
 namespace gnomon::runner {
@@ -24,11 +26,11 @@ struct Outcome {
 // keep_rows = false drops even that one.
 Outcome fly(const std::string& id, solvers::Method method, double output_interval_s,
             bool keep_rows) {
-  Case c = load_case(id);
+  simulator::Scenario c = load_case(id);
   c.solver.method = method;
   c.output_interval_s = output_interval_s;
   Outcome out;
-  const RunSummary s = run_case(c, [&](std::span<const double> row) {
+  const simulator::RunSummary s = simulator::run(c, [&](std::span<const double> row) {
     if (keep_rows) out.rows.emplace_back(row.begin(), row.end());
   });
   out.y_final = s.result.y_final;

@@ -7,14 +7,16 @@
 #include <cmath>
 #include <vector>
 
-#include "apps/runner/simulation.hpp"
+#include "scenario/scenario_builder.hpp"
+#include "simulator/output_columns.hpp"
+#include "simulator/run.hpp"
 #include "tests/support/count_allocations.hpp"
 
 namespace gnomon::runner {
 namespace {
 
 struct Flown {
-  Case c;
+  simulator::Scenario c;
   std::vector<double> y;
   double t = 0.0;
 };
@@ -23,7 +25,7 @@ Flown fly(double seconds, solvers::Method method = solvers::Method::cvode_bdf) {
   Flown f{load_case(data_dir() + "/cases/examples/f16_turbulence.case"), {}, 0.0};
   f.c.end_time_s = seconds;
   f.c.solver.method = method;
-  const auto run = run_case(f.c, [](std::span<const double>) {});
+  const auto run = simulator::run(f.c, [](std::span<const double>) {});
   f.y = run.result.y_final;
   f.t = run.result.t_final;
   return f;
@@ -44,7 +46,8 @@ TEST(TurbulenceCase, StateCarriesTheFilterAndNoise) {
 // position and velocity) and the rigid body on the filter states through the air data.
 TEST(TurbulenceCase, ExactJacobianMatchesFiniteDifferences) {
   const Flown f = fly(1.0);
-  const solvers::OdeSystem sys = make_system(f.c.environment, f.c.vehicle);
+  const models::VehicleRunState state = f.c.vehicle->make_run_state(f.c.vehicle_parameters);
+  const solvers::OdeSystem sys = simulator::make_system(f.c.environment, f.c.vehicle, state);
   Eigen::MatrixXd jac;
   ASSERT_EQ(sys.jacobian(f.t, f.y, jac), 0);
   const std::size_t n = f.y.size();
@@ -103,7 +106,8 @@ TEST(TurbulenceCase, RightHandSideWithTablesAllocatesNothing) {
   f.c.environment.atmosphere.model = environment::AtmosphereModel::table;
   f.c.environment.atmosphere.table = table;
   f.c.environment.wind.table = wind;
-  const solvers::OdeSystem sys = make_system(f.c.environment, f.c.vehicle);
+  const models::VehicleRunState state = f.c.vehicle->make_run_state(f.c.vehicle_parameters);
+  const solvers::OdeSystem sys = simulator::make_system(f.c.environment, f.c.vehicle, state);
   std::vector<double> ydot(f.y.size());
   ASSERT_EQ(sys.rhs(f.t, f.y, ydot), 0);  // warm up
   const long before = test::allocations();

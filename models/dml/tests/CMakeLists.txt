@@ -12,7 +12,7 @@ add_executable(gnomon_dml_tests
   synthetic_test.cpp
   uncertainty_test.cpp
   ${PROJECT_SOURCE_DIR}/apps/gnomon/cmd_dml.cpp)
-target_link_libraries(gnomon_dml_tests PRIVATE gnomon_dml gnomon_harness GTest::gtest_main)
+target_link_libraries(gnomon_dml_tests PRIVATE gnomon_dml gnomon_studies GTest::gtest_main)
 target_compile_definitions(gnomon_dml_tests PRIVATE
   GNOMON_DML_DATA_DIR="${PROJECT_SOURCE_DIR}/models/data"
   GNOMON_DML_CONFORMANCE_DIR="${PROJECT_SOURCE_DIR}/models/dml/conformance"
