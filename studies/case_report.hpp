@@ -39,4 +39,25 @@ using TrajectoryUse = std::function<void(CaseReport& report, const validation::T
 // Never throws for a case that fails to load, run or compare: the report records the error.
 CaseReport run_case_report(const std::string& id, const TrajectoryUse& use = {});
 
+// A case beyond the check cases (cases/examples/): run and plotted, not judged, as there are
+// no participants to judge it by.
+struct ExampleReport {
+  std::string id;
+  std::string title;
+  std::string solver;
+  double rtol = 0.0;
+  double atol = 0.0;
+  bool ran = false;
+  std::string error;  // one line when !ran
+  simulator::RunSummary summary;
+  std::vector<ReportImage> images;
+  std::string plot_error;
+};
+
+using ExampleTrajectoryUse =
+    std::function<void(ExampleReport& report, const validation::Table& ours)>;
+
+// Never throws: a case that fails to load or run records its error.
+ExampleReport run_example_report(const std::string& id, const ExampleTrajectoryUse& use = {});
+
 }  // namespace gnomon::harness

@@ -85,6 +85,44 @@ std::string non_key_over_one(const CaseReport& c) {
   return s;
 }
 
+void figures(std::string& h, const std::string& dir, const std::string& id,
+             const std::vector<ReportImage>& images) {
+  for (const auto& img : images) {
+    const std::string png = read_binary_file((std::filesystem::path(dir) / img.path).string());
+    if (png.empty()) continue;
+    h += "<figure><img alt=\"" + html_escape(id + " " + img.caption) +
+         "\" src=\"data:image/png;base64," + base64_encode(png) + "\"><figcaption>" +
+         html_escape(img.caption) + " (" + html_escape(img.path) + ")</figcaption></figure>\n";
+  }
+}
+
+void examples_section(std::string& h, const std::string& dir,
+                      const std::vector<ExampleReport>& examples) {
+  if (examples.empty()) return;
+  h += "<section id=\"examples\"><h2>Beyond the check cases</h2>\n<p class=\"note\">The cases "
+       "in cases/examples/ have no participant data, so they are run and plotted, not judged; "
+       "each is checked against a closed form by its own test (README, docs/planets.md).</p>\n";
+  for (const auto& e : examples) {
+    h += "<h3 id=\"" + html_escape(e.id) + "\">" + html_escape(e.id) + " &mdash; " +
+         html_escape(e.title) + "</h3>\n";
+    if (!e.ran) {
+      h += "<p>" + html_escape(e.error) + "</p>\n";
+      continue;
+    }
+    const auto& st = e.summary.result.stats;
+    h += "<p>" + html_escape(e.solver) + ", rtol " + fmt("%.0e", e.rtol) + ", atol " +
+         fmt("%.0e", e.atol) + "; " + std::to_string(st.steps) + " steps; " +
+         fmt("%.3f", e.summary.wall_time_s) +
+         " s; ends at t = " + fmt("%.6g", e.summary.result.t_final) + " s" +
+         (e.summary.result.stopped ? " (stopped: " + html_escape(e.summary.result.stop_reason) + ")"
+                                   : std::string()) +
+         "</p>\n";
+    if (!e.plot_error.empty()) h += "<p class=\"note\">" + html_escape(e.plot_error) + "</p>\n";
+    figures(h, dir, e.id, e.images);
+  }
+  h += "</section>\n";
+}
+
 void case_section(std::string& h, const std::string& dir, const CaseReport& c) {
   h += "<section id=\"" + html_escape(c.id) + "\"><h2>" + html_escape(c.id) + " &mdash; " +
        html_escape(c.title) + " " + verdict(c) + "</h2>\n";
@@ -103,13 +141,7 @@ void case_section(std::string& h, const std::string& dir, const CaseReport& c) {
   r_table(h, c);
   for (const auto& n : c.report.notes) h += "<p class=\"note\">note: " + html_escape(n) + "</p>\n";
   if (!c.plot_error.empty()) h += "<p class=\"note\">" + html_escape(c.plot_error) + "</p>\n";
-  for (const auto& img : c.images) {
-    const std::string png = read_binary_file((std::filesystem::path(dir) / img.path).string());
-    if (png.empty()) continue;
-    h += "<figure><img alt=\"" + html_escape(c.id + " " + img.caption) +
-         "\" src=\"data:image/png;base64," + base64_encode(png) + "\"><figcaption>" +
-         html_escape(img.caption) + " (" + html_escape(img.path) + ")</figcaption></figure>\n";
-  }
+  figures(h, dir, c.id, c.images);
   h += "</section>\n";
 }
 
@@ -139,7 +171,8 @@ std::string html_escape(const std::string& s) {
 }
 
 void write_html_report(const std::string& path, const std::string& dir,
-                       const std::vector<CaseReport>& cases, const HtmlReportInfo& info) {
+                       const std::vector<CaseReport>& cases, const HtmlReportInfo& info,
+                       const std::vector<ExampleReport>& examples) {
   std::size_t inside = 0;
   for (const auto& c : cases) inside += c.inside() ? 1 : 0;
   std::string h =
@@ -171,6 +204,7 @@ void write_html_report(const std::string& path, const std::string& dir,
   }
   h += "</table>\n";
   for (const auto& c : cases) case_section(h, dir, c);
+  examples_section(h, dir, examples);
   h += "</body></html>\n";
   write_file_atomically(path, h);
 }

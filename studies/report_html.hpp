@@ -14,8 +14,10 @@ struct HtmlReportInfo {
 };
 
 // `dir` is the report folder the image paths are relative to. Throws runner::OutputError.
+// The examples follow the check cases in a section of their own, with plots and no verdict.
 void write_html_report(const std::string& path, const std::string& dir,
-                       const std::vector<CaseReport>& cases, const HtmlReportInfo& info);
+                       const std::vector<CaseReport>& cases, const HtmlReportInfo& info,
+                       const std::vector<ExampleReport>& examples = {});
 
 // One row per case and column: case, column, r, t_worst, max_error, max_spread, participants,
 // key, judged; a case that did not run has one row with its error.

@@ -185,4 +185,51 @@ void add_case_plots(PlotScript& script, const std::string& dir, const std::strin
   }
 }
 
+void add_example_plots(PlotScript& script, const std::string& dir, const std::string& image_folder,
+                       ExampleReport& report, const validation::Table& ours) {
+  const auto* time = ours.find("time");
+  if (!time || time->size() < 2) return;
+  // Every row the run wrote (the examples' own output interval), not the check cases' grid: an
+  // orbit's rows are minutes apart and a run may stop at ground impact between grid points.
+  const auto column = [&](const char* name) -> const std::vector<double>* {
+    const auto* c = ours.find(name);
+    return c && any_finite(*c) ? c : nullptr;
+  };
+  const auto rows = [&](const std::vector<double>& x, const std::vector<double>& y) {
+    std::string r;
+    for (std::size_t k = 0; k < x.size() && k < y.size(); ++k)
+      r += num(x[k]) + " " + num(y[k]) + "\n";
+    return r;
+  };
+  struct Panel {
+    const char* name;
+    const char* caption;
+    const char* x;
+    const char* y;
+  };
+  static const Panel kPanels[] = {
+      {"altitude", "Altitude", "time", "altitudeMsl_ft"},
+      {"airspeed", "True airspeed", "time", "trueAirspeed_nmi_h"},
+      {"track", "Ground track", "longitude_deg", "latitude_deg"},
+  };
+  int block = 0;
+  for (const auto& p : kPanels) {
+    const auto* x = column(p.x);
+    const auto* y = column(p.y);
+    if (!x || !y) continue;
+    const std::string rel = image_folder + "/" + report.id + "_" + p.name + ".png";
+    script.begin_png((std::filesystem::path(dir) / rel).string(), 900, 420,
+                     PlotScript::Renderer::compact);
+    const std::string b = std::string("e").append(std::to_string(block++));
+    script.datablock(b, rows(*x, *y));
+    script << "set datafile missing 'NaN'\nset grid\nset key off\n"
+           << "set title "
+           << gp_quote(report.id + ": " + p.caption + " (not judged: no participants)")
+           << "\nset xlabel " << gp_quote(std::string(p.x) == "time" ? "t [s]" : p.x)
+           << "\nset ylabel " << gp_quote(p.y) << "\nplot $" << b
+           << " using 1:2 with lines lw 2 lc 'black'\n";
+    report.images.push_back({p.caption, rel});
+  }
+}
+
 }  // namespace gnomon::harness

@@ -17,4 +17,9 @@ void add_case_plots(PlotScript& script, const std::string& dir, const std::strin
                     CaseReport& report, const validation::Table& ours,
                     const std::vector<validation::Table>& participants);
 
+// An example's plots, ours alone: altitude, true airspeed and the ground track, as
+// `<dir>/<image_folder>/<case>_<group>.png`, listed in report.images.
+void add_example_plots(PlotScript& script, const std::string& dir, const std::string& image_folder,
+                       ExampleReport& report, const validation::Table& ours);
+
 }  // namespace gnomon::harness

@@ -36,11 +36,30 @@ ReportOutcome write_validation_report(const ReportOptions& options, const Gnuplo
     }
     out.cases.push_back(run_case_report(id, plot));
   }
+  for (std::size_t i = 0; i < options.examples.size(); ++i) {
+    const std::string& id = options.examples[i];
+    if (progress)
+      progress(options.cases.size() + i, options.cases.size() + options.examples.size(), id);
+    ExampleTrajectoryUse plot;
+    if (gnuplot.available()) {
+      plot = [&](ExampleReport& r, const validation::Table& ours) {
+        PlotScript script;
+        add_example_plots(script, options.dir, img_dir, r, ours);
+        std::string error;
+        if (!r.images.empty() && !gnuplot.render(script, &error)) {
+          r.images.clear();
+          r.plot_error = error;
+          out.plot_messages.push_back(id + ": " + error);
+        }
+      };
+    }
+    out.examples.push_back(run_example_report(id, plot));
+  }
   out.all_inside = !out.cases.empty();
   for (const auto& c : out.cases) out.all_inside = out.all_inside && c.inside();
   const std::filesystem::path dir(options.dir);
   write_report_csv((dir / "report.csv").string(), out.cases);
-  write_html_report((dir / "index.html").string(), options.dir, out.cases, info);
+  write_html_report((dir / "index.html").string(), options.dir, out.cases, info, out.examples);
   return out;
 }
 

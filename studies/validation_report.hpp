@@ -14,10 +14,12 @@ struct ReportOptions {
   std::string dir;
   std::vector<std::string> cases;
   std::string version;
+  std::vector<std::string> examples = {};  // cases/examples/: run and plotted, not judged
 };
 
 struct ReportOutcome {
   std::vector<CaseReport> cases;
+  std::vector<ExampleReport> examples;
   bool all_inside = false;  // every case ran and is inside the envelope
   // One line per plotting problem (gnuplot missing or failing), for stderr.
   std::vector<std::string> plot_messages;

@@ -48,6 +48,10 @@ int validate_all(const po::variables_map& vm) {
   }
   harness::ReportOptions options;
   options.cases = ids;
+  // The report shows the examples too (plotted, not judged) unless a case list was given.
+  if (!vm.count("cases")) {
+    for (const auto& [id, title] : runner::example_cases()) options.examples.push_back(id);
+  }
   options.version = GNOMON_VERSION;
   const bool report = vm.count("report") > 0;
   options.dir = report ? vm["report"].as<std::string>() : std::string();

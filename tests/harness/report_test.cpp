@@ -123,5 +123,31 @@ TEST_F(Report, ACaseThatFailsIsReportedAndFailsTheVerdict) {
   EXPECT_NE(slurp(dir_ / "index.html").find("FAILED"), std::string::npos);
 }
 
+// An example (no participants) gets its own section with plots and no verdict, and does not
+// count towards the check cases' verdict.
+TEST_F(Report, ExamplesArePlottedNotJudged) {
+  const Gnuplot gnuplot;
+  ReportOptions o = options({"atmos_01"});
+  o.examples = {"moon_shot", "no_such_example"};
+  const auto outcome = write_validation_report(o, gnuplot);
+  EXPECT_TRUE(outcome.all_inside);
+  ASSERT_EQ(outcome.examples.size(), 2u);
+  EXPECT_TRUE(outcome.examples[0].ran);
+  EXPECT_TRUE(outcome.examples[0].summary.result.stopped);
+  EXPECT_FALSE(outcome.examples[1].ran);
+  const std::string html = slurp(dir_ / "index.html");
+  const auto section = html.find("<section id=\"examples\">");
+  ASSERT_NE(section, std::string::npos);
+  EXPECT_NE(html.find("moon_shot", section), std::string::npos);
+  EXPECT_NE(html.find("stopped: ground impact", section), std::string::npos);
+  if (!gnuplot.available()) GTEST_SKIP() << "no gnuplot here: plots not checked";
+  for (const char* group : {"altitude", "airspeed", "track"}) {
+    const fs::path png = dir_ / "img" / (std::string("moon_shot_") + group + ".png");
+    ASSERT_TRUE(fs::is_regular_file(png)) << png;
+    EXPECT_EQ(slurp(png).substr(1, 3), "PNG");
+  }
+  EXPECT_NE(html.find("data:image/png;base64,", section), std::string::npos);
+}
+
 }  // namespace
 }  // namespace gnomon::harness
