@@ -2,6 +2,7 @@
 // check data, then compiles calculations and orders every step by dependency.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <functional>
 #include <limits>
@@ -562,6 +563,8 @@ class Loader {
     std::optional<std::uint32_t> output;
     Grid* grid = nullptr;
     Scattered* scattered = nullptr;
+    std::vector<const xmlNode*> simple_inputs;
+    const xmlNode* simple_output = nullptr;
     for (const xmlNode* c = first_element(node); c; c = next_element(c)) {
       const std::string_view name = local_name(c);
       if (name == "independentVarRef") {
@@ -572,12 +575,7 @@ class Loader {
               false,
               c,
               Interp::kLinear};
-        const std::string ex = trimmed(attribute(c, "extrapolate").value_or("neither"));
-        if (ex == "min" || ex == "both") r.extrapolate_lo = true;
-        if (ex == "max" || ex == "both") r.extrapolate_hi = true;
-        if (ex != "neither" && ex != "min" && ex != "max" && ex != "both") {
-          report_.fail(c, "extrapolate must be neither, min, max or both, not '" + ex + "'");
-        }
+        extrapolation(c, r.extrapolate_lo, r.extrapolate_hi);
         r.interp = interpolation(c);
         inputs.push_back(r);
       } else if (name == "dependentVarRef") {
@@ -607,11 +605,40 @@ class Loader {
                               " needs a griddedTableDef, griddedTable, griddedTableRef, "
                               "ungriddedTableDef, ungriddedTable or ungriddedTableRef");
         }
-      } else if (name == "independentVarPts" || name == "dependentVarPts") {
-        report_.fail(c, "simple functions (" + std::string(name) + ") are not supported");
+      } else if (name == "independentVarPts") {
+        simple_inputs.push_back(c);
+      } else if (name == "dependentVarPts") {
+        if (simple_output) report_.fail(c, user + " has two dependentVarPts");
+        simple_output = c;
       } else if (name != "description" && name != "provenance" && name != "provenanceRef") {
         report_.fail(c, "unsupported element <" + std::string(name) + "> in " + user);
       }
+    }
+    if (!simple_inputs.empty() || simple_output) {
+      // A simple function (DAVE-ML 2.0 reference, function, independentVarPts,
+      // dependentVarPts): its own breakpoints and values, compiled as an inline gridded table.
+      if (!inputs.empty() || output || grid || scattered) {
+        report_.fail(node, user +
+                               " mixes independentVarPts/dependentVarPts with "
+                               "independentVarRef/dependentVarRef/functionDefn");
+      }
+      if (simple_inputs.empty()) report_.fail(simple_output, user + " has no independentVarPts");
+      if (!simple_output) report_.fail(node, user + " has no dependentVarPts");
+      grid = &simple_grid(fname, user, simple_inputs, simple_output);
+      for (const xmlNode* c : simple_inputs) {
+        Ref r{variable(report_.required_attribute(c, "varID"), c, user),
+              std::nullopt,
+              std::nullopt,
+              false,
+              false,
+              c,
+              interpolation(c)};
+        extrapolation(c, r.extrapolate_lo, r.extrapolate_hi);
+        check_units(c, r.var, user);
+        inputs.push_back(r);
+      }
+      output = variable(report_.required_attribute(simple_output, "varID"), simple_output, user);
+      check_units(simple_output, *output, user);
     }
     if (!output) report_.fail(node, user + " has no dependentVarRef");
     if (!grid && !scattered) report_.fail(node, user + " has no functionDefn");
@@ -716,6 +743,73 @@ class Loader {
     s.step_begin = static_cast<std::uint32_t>(m_.program.tables.size());
     m_.program.tables.push_back(t);
     m_.tables.push_back(std::move(info));
+  }
+
+  // A simple function's points as breakpoint sets (keyed by ids no XML ID can take) and an
+  // anonymous grid whose dataTable is dependentVarPts, the last independentVarPts varying
+  // fastest as in a dataTable.
+  Grid& simple_grid(const std::string& fname, const std::string& user,
+                    const std::vector<const xmlNode*>& ivs, const xmlNode* dv) {
+    if (ivs.size() > kMaxAxes) report_.fail(ivs[kMaxAxes], "more than 32 table dimensions");
+    Grid g;
+    g.id = fname;
+    g.node = dv;  // messages about the values point at dependentVarPts
+    std::size_t expected = 1;
+    std::string shape;
+    for (std::size_t k = 0; k < ivs.size(); ++k) {
+      Breakpoints bp{report_.number_list(ivs[k]), line_of(ivs[k])};
+      const std::string iv = trimmed(attribute(ivs[k], "varID").value_or(""));
+      if (bp.values.empty()) {
+        report_.fail(ivs[k], user + ": independentVarPts of '" + iv + "' has no values");
+      }
+      for (std::size_t i = 1; i < bp.values.size(); ++i) {
+        if (!(bp.values[i] > bp.values[i - 1])) {
+          char buf[96];
+          std::snprintf(buf, sizeof buf, " (%.17g after %.17g, point %zu)", bp.values[i],
+                        bp.values[i - 1], i + 1);
+          report_.fail(ivs[k],
+                       user + ": independentVarPts of '" + iv + "' must increase strictly" + buf);
+        }
+      }
+      const std::size_t n = bp.values.size();
+      expected = expected > kMaxTablePoints / n ? kMaxTablePoints + 1 : expected * n;
+      shape += (shape.empty() ? "" : " x ") + std::to_string(n);
+      const std::string id = " simple " + std::to_string(simple_count_) + " " + std::to_string(k);
+      breakpoints_.emplace(id, std::move(bp));
+      g.bp_ids.push_back(id);
+    }
+    ++simple_count_;
+    g.data = report_.number_list(dv);
+    if (g.data.size() != expected) {
+      report_.fail(dv,
+                   user + ": dependentVarPts has " + std::to_string(g.data.size()) +
+                       " values but its independentVarPts need " +
+                       (expected > kMaxTablePoints ? "more than " + std::to_string(kMaxTablePoints)
+                                                   : std::to_string(expected)) +
+                       " (" + shape + ")");
+    }
+    anonymous_.push_back(std::move(g));
+    return anonymous_.back();
+  }
+
+  // independentVarPts/dependentVarPts may state units; they must be the variable's.
+  void check_units(const xmlNode* pts, std::uint32_t var, const std::string& user) {
+    const auto units = attribute(pts, "units");
+    if (!units) return;
+    const std::string u = trimmed(*units);
+    if (u != m_.variables[var].units) {
+      report_.fail(pts, user + ": units '" + u + "' differ from '" + m_.variables[var].var_id +
+                            "' units '" + m_.variables[var].units + "'");
+    }
+  }
+
+  void extrapolation(const xmlNode* ref, bool& lo, bool& hi) {
+    const std::string ex = trimmed(attribute(ref, "extrapolate").value_or("neither"));
+    if (ex != "neither" && ex != "min" && ex != "max" && ex != "both") {
+      report_.fail(ref, "extrapolate must be neither, min, max or both, not '" + ex + "'");
+    }
+    lo = ex == "min" || ex == "both";
+    hi = ex == "max" || ex == "both";
   }
 
   Interp interpolation(const xmlNode* ref) {
@@ -926,6 +1020,7 @@ class Loader {
   };
   std::vector<PendingRef> provenance_refs_;
   std::deque<Scattered> anonymous_scattered_;
+  std::size_t simple_count_ = 0;
 };
 
 }  // namespace

@@ -172,6 +172,88 @@ TEST(Malformed, UnknownInterpolate) {
                     "cubicSpline, not 'akima'");
 }
 
+// A simple function of x (line 4) into y (line 5): the function opens on line 6, so its first
+// child is on line 7.
+std::string simple(const std::string& children) {
+  return kInput + "<variableDef name=\"y\" varID=\"y\" units=\"nd\"/>\n<function name=\"f\">\n" +
+         children + "</function>\n";
+}
+
+TEST(Malformed, SimpleFunctionPointCountsDiffer) {
+  const std::string body = simple(
+      "<independentVarPts varID=\"x\">0, 1, 2</independentVarPts>\n"
+      "<dependentVarPts varID=\"y\">5, 6</dependentVarPts>\n");  // line 8
+  expect_load_error(write_temp("simple_count.dml", dave(body)), 8,
+                    "function 'f': dependentVarPts has 2 values but its independentVarPts need 3 "
+                    "(3)");
+}
+
+TEST(Malformed, SimpleFunctionTwoDimensionalCountDiffers) {
+  const std::string body =
+      kInput + "<variableDef name=\"z\" varID=\"z\" units=\"nd\"><isInput/></variableDef>\n" +
+      "<variableDef name=\"y\" varID=\"y\" units=\"nd\"/>\n<function name=\"f\">\n"
+      "<independentVarPts varID=\"x\">0, 1</independentVarPts>\n"
+      "<independentVarPts varID=\"z\">0, 1, 2</independentVarPts>\n"
+      "<dependentVarPts varID=\"y\">1, 2, 3, 4, 5</dependentVarPts>\n"  // line 10
+      "</function>\n";
+  expect_load_error(write_temp("simple_count2.dml", dave(body)), 10,
+                    "dependentVarPts has 5 values but its independentVarPts need 6 (2 x 3)");
+}
+
+TEST(Malformed, SimpleFunctionBreakpointsNotIncreasing) {
+  const std::string body = simple(
+      "<independentVarPts varID=\"x\">0, 2, 1.5</independentVarPts>\n"  // line 7
+      "<dependentVarPts varID=\"y\">5, 6, 7</dependentVarPts>\n");
+  expect_load_error(write_temp("simple_order.dml", dave(body)), 7,
+                    "independentVarPts of 'x' must increase strictly (1.5 after 2, point 3)");
+  const std::string repeated = simple(
+      "<independentVarPts varID=\"x\">0, 1, 1</independentVarPts>\n"
+      "<dependentVarPts varID=\"y\">5, 6, 7</dependentVarPts>\n");
+  expect_load_error(write_temp("simple_repeat.dml", dave(repeated)), 7,
+                    "must increase strictly (1 after 1, point 3)");
+}
+
+TEST(Malformed, SimpleFunctionMixedWithRefsOrIncomplete) {
+  expect_load_error(
+      write_temp("simple_mixed.dml",
+                 dave(simple("<independentVarPts varID=\"x\">0, 1</independentVarPts>\n"
+                             "<dependentVarRef varID=\"y\"/>\n"))),
+      6, "function 'f' mixes independentVarPts/dependentVarPts with");
+  expect_load_error(
+      write_temp("simple_no_dep.dml",
+                 dave(simple("<independentVarPts varID=\"x\">0, 1</independentVarPts>\n"))),
+      6, "function 'f' has no dependentVarPts");
+  expect_load_error(
+      write_temp("simple_no_indep.dml",
+                 dave(simple("<dependentVarPts varID=\"y\">0, 1</dependentVarPts>\n"))),
+      7, "function 'f' has no independentVarPts");
+}
+
+TEST(Malformed, SimpleFunctionUnitsAndAttributes) {
+  expect_load_error(
+      write_temp(
+          "simple_units.dml",
+          dave(simple("<independentVarPts varID=\"x\" units=\"rad\">0, 1</independentVarPts>\n"
+                      "<dependentVarPts varID=\"y\">5, 6</dependentVarPts>\n"))),
+      7, "function 'f': units 'rad' differ from 'x' units 'deg'");
+  expect_load_error(
+      write_temp(
+          "simple_extrap.dml",
+          dave(simple("<independentVarPts varID=\"x\" extrapolate=\"up\">0, 1</independentVarPts>\n"
+                      "<dependentVarPts varID=\"y\">5, 6</dependentVarPts>\n"))),
+      7, "extrapolate must be neither, min, max or both, not 'up'");
+  expect_load_error(
+      write_temp("simple_undefined.dml",
+                 dave(simple("<independentVarPts varID=\"w\">0, 1</independentVarPts>\n"
+                             "<dependentVarPts varID=\"y\">5, 6</dependentVarPts>\n"))),
+      7, "function 'f' uses undefined variable 'w'");
+  expect_load_error(
+      write_temp("simple_nan.dml",
+                 dave(simple("<independentVarPts varID=\"x\">0, 1</independentVarPts>\n"
+                             "<dependentVarPts varID=\"y\">5, six</dependentVarPts>\n"))),
+      8, "six");
+}
+
 TEST(Malformed, MissingFile) {
   expect_load_error(::testing::TempDir() + "gnomon_dml_does_not_exist.dml", 0, "cannot open");
 }
