@@ -83,20 +83,24 @@ T lookup(const Program& p, const detail::Table& table, const double* data,
   }
 }
 
+constexpr std::uint32_t kHeadroom = 2;
+
+// One flat switch, each op moving the stack pointer itself: the interpreter's dispatch is most
+// of an expression's cost, so no op pays for another's operand counting.
 template <class T>
-void run_ops(const Program& p, const Step& st, const std::vector<T>& values, T* s,
-             const Ctx<T>& ctx, T& out) {
+void run_ops(const Program& p, const Step& st, const T* values, T* s, const Ctx<T>& ctx, T& out) {
   const detail::Op* ops = p.ops.data();
-  std::uint32_t top = 0;  // number of values on the stack
+  T* sp = s;  // one past the topmost value
   for (std::uint32_t pc = st.begin; pc < st.end; ++pc) {
     const detail::Op& op = ops[pc];
-    T* a = s + (top ? top - 1 : 0);  // the topmost operand, for unary ops
+    T* a = sp - 1;  // the topmost operand of a unary op
+    T* x = sp - 2;  // the first operand of a binary op
     switch (op.code) {
       case OpCode::kConst:
-        s[top++] = constant<T>(op.value, ctx);
+        *sp++ = constant<T>(op.value, ctx);
         break;
       case OpCode::kVar:
-        s[top++] = values[op.arg];
+        *sp++ = values[op.arg];
         break;
       case OpCode::kNeg:
         *a = -*a;
@@ -197,137 +201,156 @@ void run_ops(const Program& p, const Step& st, const std::vector<T>& values, T* 
       case OpCode::kNot:
         *a = constant<T>(value_of(*a) == 0.0 ? 1.0 : 0.0, ctx);
         break;
-      default: {
-        // Binary and n-ary operations: operands s[top - n .. top).
-        const std::uint32_t n = op.code >= OpCode::kAdd && op.code <= OpCode::kOr ? op.arg : 2;
-        if (op.code == OpCode::kJumpIfFalse) {
-          --top;
-          if (value_of(s[top]) == 0.0) pc = op.arg - 1;
-          continue;
+      case OpCode::kSub:
+        x[0] -= x[1];
+        --sp;
+        break;
+      case OpCode::kDiv: {
+        const double xv = value_of(x[0]), yv = value_of(x[1]);
+        if constexpr (kIsDouble<T>) {
+          x[0] = xv / yv;
+        } else {
+          const double f = xv / yv;
+          x[0] = detail::ScalarOps<T>::chain2(x[0], x[1], f, 1.0 / yv, -f / yv);
         }
-        if (op.code == OpCode::kJump) {
-          pc = op.arg - 1;
-          continue;
-        }
-        T* x = s + top - n;
-        const double xv = value_of(x[0]);
-        const double yv = n > 1 ? value_of(x[1]) : 0.0;
-        switch (op.code) {
-          case OpCode::kSub:
-            x[0] -= x[1];
-            break;
-          case OpCode::kDiv:
-            if constexpr (kIsDouble<T>) {
-              x[0] = xv / yv;
-            } else {
-              const double f = xv / yv;
-              x[0] = detail::ScalarOps<T>::chain2(x[0], x[1], f, 1.0 / yv, -f / yv);
-            }
-            break;
-          case OpCode::kPow:
-            x[0] = power(x[0], x[1]);
-            break;
-          case OpCode::kRoot: {
-            // x^(1/n); an odd integer degree takes the real root of a negative x.
-            const bool odd = std::fmod(yv, 2.0) == 1.0;
-            const double f = !(yv > 0.0)         ? std::numeric_limits<double>::quiet_NaN()
-                             : (xv < 0.0 && odd) ? -std::pow(-xv, 1.0 / yv)
-                                                 : std::pow(xv, 1.0 / yv);
-            if constexpr (kIsDouble<T>) {
-              x[0] = f;
-            } else {
-              const double fx = xv == 0.0 ? 0.0 : f / (yv * xv);
-              const bool n_varies = !x[1].derivatives().isZero(0.0);
-              const double fn = n_varies && xv > 0.0 ? -f * std::log(xv) / (yv * yv) : 0.0;
-              x[0] = detail::ScalarOps<T>::chain2(x[0], x[1], f, fx, fn);
-            }
-            break;
-          }
-          case OpCode::kRem:
-            // MathML rem with C's sign convention: a - b trunc(a/b), the sign of a.
-            if constexpr (kIsDouble<T>) {
-              x[0] = std::fmod(xv, yv);
-            } else {
-              x[0] = detail::ScalarOps<T>::chain2(x[0], x[1], std::fmod(xv, yv), 1.0,
-                                                  -std::trunc(xv / yv));
-            }
-            break;
-          case OpCode::kQuotient:
-            x[0] = constant<T>(std::trunc(xv / yv), ctx);
-            break;
-          case OpCode::kAtan2:
-            if constexpr (kIsDouble<T>) {
-              x[0] = std::atan2(xv, yv);
-            } else {
-              const double r2 = xv * xv + yv * yv;
-              x[0] =
-                  detail::ScalarOps<T>::chain2(x[0], x[1], std::atan2(xv, yv), yv / r2, -xv / r2);
-            }
-            break;
-          case OpCode::kLt:
-            x[0] = constant<T>(xv < yv, ctx);
-            break;
-          case OpCode::kLe:
-            x[0] = constant<T>(xv <= yv, ctx);
-            break;
-          case OpCode::kGt:
-            x[0] = constant<T>(xv > yv, ctx);
-            break;
-          case OpCode::kGe:
-            x[0] = constant<T>(xv >= yv, ctx);
-            break;
-          case OpCode::kEq:
-            x[0] = constant<T>(xv == yv, ctx);
-            break;
-          case OpCode::kNe:
-            x[0] = constant<T>(xv != yv, ctx);
-            break;
-          case OpCode::kAdd:
-            for (std::uint32_t i = 1; i < n; ++i) x[0] += x[i];
-            break;
-          case OpCode::kMul:
-            for (std::uint32_t i = 1; i < n; ++i) {
-              if constexpr (kIsDouble<T>) {
-                x[0] *= x[i];
-              } else {
-                const double u = value_of(x[0]), w = value_of(x[i]);
-                x[0] = detail::ScalarOps<T>::chain2(x[0], x[i], u * w, w, u);
-              }
-            }
-            break;
-          case OpCode::kMin:
-          case OpCode::kMax: {
-            std::uint32_t best = 0;
-            for (std::uint32_t i = 1; i < n; ++i) {
-              const double v = value_of(x[i]), b = value_of(x[best]);
-              if (op.code == OpCode::kMin ? v < b : v > b) best = i;
-            }
-            if (best != 0) x[0] = x[best];
-            break;
-          }
-          case OpCode::kAnd: {
-            bool all = true;
-            for (std::uint32_t i = 0; i < n; ++i) all = all && value_of(x[i]) != 0.0;
-            x[0] = constant<T>(all, ctx);
-            break;
-          }
-          case OpCode::kXor: {
-            bool odd = false;
-            for (std::uint32_t i = 0; i < n; ++i) odd = odd != (value_of(x[i]) != 0.0);
-            x[0] = constant<T>(odd, ctx);
-            break;
-          }
-          case OpCode::kOr: {
-            bool any = false;
-            for (std::uint32_t i = 0; i < n; ++i) any = any || value_of(x[i]) != 0.0;
-            x[0] = constant<T>(any, ctx);
-            break;
-          }
-          default:
-            break;
-        }
-        top -= n - 1;
+        --sp;
+        break;
       }
+      case OpCode::kPow:
+        x[0] = power(x[0], x[1]);
+        --sp;
+        break;
+      case OpCode::kRoot: {
+        // x^(1/n); an odd integer degree takes the real root of a negative x.
+        const double xv = value_of(x[0]), yv = value_of(x[1]);
+        const bool odd = std::fmod(yv, 2.0) == 1.0;
+        const double f = !(yv > 0.0)         ? std::numeric_limits<double>::quiet_NaN()
+                         : (xv < 0.0 && odd) ? -std::pow(-xv, 1.0 / yv)
+                                             : std::pow(xv, 1.0 / yv);
+        if constexpr (kIsDouble<T>) {
+          x[0] = f;
+        } else {
+          const double fx = xv == 0.0 ? 0.0 : f / (yv * xv);
+          const bool n_varies = !x[1].derivatives().isZero(0.0);
+          const double fn = n_varies && xv > 0.0 ? -f * std::log(xv) / (yv * yv) : 0.0;
+          x[0] = detail::ScalarOps<T>::chain2(x[0], x[1], f, fx, fn);
+        }
+        --sp;
+        break;
+      }
+      case OpCode::kRem: {
+        // MathML rem with C's sign convention: a - b trunc(a/b), the sign of a.
+        const double xv = value_of(x[0]), yv = value_of(x[1]);
+        if constexpr (kIsDouble<T>) {
+          x[0] = std::fmod(xv, yv);
+        } else {
+          x[0] = detail::ScalarOps<T>::chain2(x[0], x[1], std::fmod(xv, yv), 1.0,
+                                              -std::trunc(xv / yv));
+        }
+        --sp;
+        break;
+      }
+      case OpCode::kQuotient:
+        x[0] = constant<T>(std::trunc(value_of(x[0]) / value_of(x[1])), ctx);
+        --sp;
+        break;
+      case OpCode::kAtan2: {
+        const double xv = value_of(x[0]), yv = value_of(x[1]);
+        if constexpr (kIsDouble<T>) {
+          x[0] = std::atan2(xv, yv);
+        } else {
+          const double r2 = xv * xv + yv * yv;
+          x[0] = detail::ScalarOps<T>::chain2(x[0], x[1], std::atan2(xv, yv), yv / r2, -xv / r2);
+        }
+        --sp;
+        break;
+      }
+      case OpCode::kLt:
+        x[0] = constant<T>(value_of(x[0]) < value_of(x[1]), ctx);
+        --sp;
+        break;
+      case OpCode::kLe:
+        x[0] = constant<T>(value_of(x[0]) <= value_of(x[1]), ctx);
+        --sp;
+        break;
+      case OpCode::kGt:
+        x[0] = constant<T>(value_of(x[0]) > value_of(x[1]), ctx);
+        --sp;
+        break;
+      case OpCode::kGe:
+        x[0] = constant<T>(value_of(x[0]) >= value_of(x[1]), ctx);
+        --sp;
+        break;
+      case OpCode::kEq:
+        x[0] = constant<T>(value_of(x[0]) == value_of(x[1]), ctx);
+        --sp;
+        break;
+      case OpCode::kNe:
+        x[0] = constant<T>(value_of(x[0]) != value_of(x[1]), ctx);
+        --sp;
+        break;
+      case OpCode::kAdd: {
+        T* y = sp - op.arg;
+        for (T* i = y + 1; i < sp; ++i) y[0] += *i;
+        sp = y + 1;
+        break;
+      }
+      case OpCode::kMul: {
+        T* y = sp - op.arg;
+        for (T* i = y + 1; i < sp; ++i) {
+          if constexpr (kIsDouble<T>) {
+            y[0] *= *i;
+          } else {
+            const double u = value_of(y[0]), w = value_of(*i);
+            y[0] = detail::ScalarOps<T>::chain2(y[0], *i, u * w, w, u);
+          }
+        }
+        sp = y + 1;
+        break;
+      }
+      case OpCode::kMin:
+      case OpCode::kMax: {
+        T* y = sp - op.arg;
+        std::uint32_t best = 0;
+        for (std::uint32_t i = 1; i < op.arg; ++i) {
+          const double v = value_of(y[i]), b = value_of(y[best]);
+          if (op.code == OpCode::kMin ? v < b : v > b) best = i;
+        }
+        if (best != 0) y[0] = y[best];
+        sp = y + 1;
+        break;
+      }
+      case OpCode::kAnd: {
+        T* y = sp - op.arg;
+        bool all = true;
+        for (std::uint32_t i = 0; i < op.arg; ++i) all = all && value_of(y[i]) != 0.0;
+        y[0] = constant<T>(all, ctx);
+        sp = y + 1;
+        break;
+      }
+      case OpCode::kXor: {
+        T* y = sp - op.arg;
+        bool odd = false;
+        for (std::uint32_t i = 0; i < op.arg; ++i) odd = odd != (value_of(y[i]) != 0.0);
+        y[0] = constant<T>(odd, ctx);
+        sp = y + 1;
+        break;
+      }
+      case OpCode::kOr: {
+        T* y = sp - op.arg;
+        bool any = false;
+        for (std::uint32_t i = 0; i < op.arg; ++i) any = any || value_of(y[i]) != 0.0;
+        y[0] = constant<T>(any, ctx);
+        sp = y + 1;
+        break;
+      }
+      case OpCode::kJumpIfFalse:
+        --sp;
+        if (value_of(*sp) == 0.0) pc = op.arg - 1;
+        break;
+      case OpCode::kJump:
+        pc = op.arg - 1;
+        break;
     }
   }
   out = s[0];
@@ -377,7 +400,7 @@ void run_steps(const Program& p, std::vector<T>& values, T* stack, const Ctx<T>&
   for (const Step& st : p.steps) {
     T& out = values[st.target];
     if (st.kind == StepKind::kExpression) {
-      run_ops(p, st, values, stack, ctx, out);
+      run_ops(p, st, values.data(), stack, ctx, out);
     } else if (st.kind == StepKind::kTable) {
       out = lookup(p, p.tables[st.begin], data, values);
     }
@@ -421,18 +444,21 @@ void evaluate_impl(const Model::Impl& m, std::vector<T>& values, const Perturbed
       perturb(values[var], param, pert.samples[k], ctx);
     }
   }
+  // The stack starts kHeadroom slots in, so run_ops may form its operand pointers below the
+  // top before checking what the op needs.
   if constexpr (kIsDouble<T>) {
     constexpr std::uint32_t kStack = 64;
     if (p.max_stack <= kStack) {
-      double stack[kStack];
-      run_steps<T, kPerturbed>(p, values, stack, ctx, pert);
+      double stack[kStack + kHeadroom];
+      run_steps<T, kPerturbed>(p, values, stack + kHeadroom, ctx, pert);
     } else {
-      std::vector<double> stack(p.max_stack);
-      run_steps<T, kPerturbed>(p, values, stack.data(), ctx, pert);
+      std::vector<double> stack(p.max_stack + kHeadroom);
+      run_steps<T, kPerturbed>(p, values, stack.data() + kHeadroom, ctx, pert);
     }
   } else {
-    std::vector<T> stack(std::max<std::uint32_t>(p.max_stack, 1), constant<T>(0.0, ctx));
-    run_steps<T, kPerturbed>(p, values, stack.data(), ctx, pert);
+    std::vector<T> stack(std::max<std::uint32_t>(p.max_stack, 1) + kHeadroom,
+                         constant<T>(0.0, ctx));
+    run_steps<T, kPerturbed>(p, values, stack.data() + kHeadroom, ctx, pert);
   }
 }
 

@@ -9,15 +9,33 @@ namespace {
 
 // Where x falls along one axis: the lower breakpoint index, the fractional position in the
 // interval (outside [0, 1] only when extrapolating) and d(fraction)/dx.
+// No default member initializers: interpolate_linear keeps 32 of these on the stack and fills
+// only the ones it uses, so zeroing the rest would cost more than the lookup.
 struct Bracket {
-  std::uint32_t index = 0;
-  double fraction = 0.0;
-  double slope = 0.0;
-  bool single = false;  // one breakpoint: the axis selects it, no interpolation
+  std::uint32_t index;
+  double fraction;
+  double slope;
+  bool single;  // one breakpoint: the axis selects it, no interpolation
 };
 
+// The index j of the interval [bp[j], bp[j+1]] holding x, for n >= 2 breakpoints: the last
+// breakpoint <= x, within [0, n-2], so x on an interior breakpoint takes the upper interval
+// and derivatives there are one-sided from above. Branch-free halving: the input moves from
+// call to call, and a mispredicted branch per halving costs more than the comparisons.
+inline std::uint32_t last_at_or_below(const double* bp, std::uint32_t n, double x) {
+  const double* base = bp;
+  std::uint32_t len = n;
+  while (len > 1) {
+    const std::uint32_t half = len / 2;
+    base = base[half] <= x ? base + half : base;
+    len -= half;
+  }
+  const auto hit = static_cast<std::uint32_t>(base - bp);
+  return hit < n - 2 ? hit : n - 2;
+}
+
 Bracket bracket(const Program& program, const Axis& axis, double x) {
-  Bracket b;
+  Bracket b{0, 0.0, 0.0, false};
   if (axis.bp_count == 1) {
     b.single = true;
     return b;
@@ -25,11 +43,7 @@ Bracket bracket(const Program& program, const Axis& axis, double x) {
   const bool clamped = x < axis.lo || x > axis.hi;
   x = std::clamp(x, axis.lo, axis.hi);
   const double* bp = program.breakpoints.data() + axis.bp_begin;
-  const std::uint32_t last = axis.bp_count - 2;
-  // The upper interval at an interior breakpoint, so derivatives there are one-sided from above.
-  const auto it = std::upper_bound(bp, bp + axis.bp_count, x);
-  const std::ptrdiff_t hit = (it - bp) - 1;
-  b.index = hit < 0 ? 0 : std::min(static_cast<std::uint32_t>(hit), last);
+  b.index = last_at_or_below(bp, axis.bp_count, x);
   const double width = bp[b.index + 1] - bp[b.index];
   b.fraction = (x - bp[b.index]) / width;
   b.slope = clamped ? 0.0 : 1.0 / width;
@@ -46,6 +60,29 @@ double blend(const double* data, const Axis* axes, const Bracket* br, std::uint3
   return lower + br[k].fraction * (upper - lower);
 }
 
+// blend() unrolled for the one to three axes most tables have, in the same order of
+// operations, so the result is the same to the last bit.
+double value(const double* data, const Axis* axes, const Bracket* br, std::uint32_t n,
+             std::size_t base) {
+  bool any_single = false;
+  for (std::uint32_t k = 0; k < n; ++k) any_single = any_single || br[k].single;
+  if (any_single || n > 3) return blend(data, axes, br, 0, n, base);
+  const double* d = data + base;
+  const std::size_t s_last = axes[n - 1].stride;
+  const double f_last = br[n - 1].fraction;
+  const auto lerp_last = [&](std::size_t o) { return d[o] + f_last * (d[o + s_last] - d[o]); };
+  if (n == 1) return lerp_last(0);
+  const std::size_t s_mid = axes[n - 2].stride;
+  const double f_mid = br[n - 2].fraction;
+  const auto lerp_mid = [&](std::size_t o) {
+    const double lower = lerp_last(o);
+    return lower + f_mid * (lerp_last(o + s_mid) - lower);
+  };
+  if (n == 2) return lerp_mid(0);
+  const double lower = lerp_mid(0);
+  return lower + br[0].fraction * (lerp_mid(axes[0].stride) - lower);
+}
+
 double interpolate_linear(const Program& program, const Table& table, const double* data,
                           const double* x, double* gradient) {
   constexpr std::uint32_t kMaxAxes = 32;  // the loader rejects more
@@ -58,7 +95,7 @@ double interpolate_linear(const Program& program, const Table& table, const doub
     base += static_cast<std::size_t>(br[k].index) * axes[k].stride;
   }
   // The value comes from the same blend for double and AD, so both agree to the last bit.
-  const double result = blend(data, axes, br, 0, n, base);
+  const double result = value(data, axes, br, n, base);
   if (!gradient) return result;
   std::fill(gradient, gradient + n, 0.0);
 
