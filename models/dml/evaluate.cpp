@@ -57,7 +57,7 @@ T power(const T& a, const T& b) {
 
 template <class T>
 T lookup(const Program& p, const detail::Table& table, const double* data,
-         const std::vector<T>& values) {
+         const std::vector<T>& values, detail::BracketCache* cache) {
   double x[32];
   const detail::Axis* axes = p.axes.data() + table.axis_begin;
   for (std::uint32_t k = 0; k < table.axis_count; ++k) x[k] = value_of(values[axes[k].var]);
@@ -67,10 +67,10 @@ T lookup(const Program& p, const detail::Table& table, const double* data,
       x[k] = std::clamp(x[k], axes[k].lo, axes[k].hi);
   }
   if constexpr (kIsDouble<T>) {
-    return detail::interpolate(p, table, data, x, nullptr);
+    return detail::interpolate(p, table, data, x, nullptr, cache);
   } else {
     double grad[32];
-    const double v = detail::interpolate(p, table, data, x, grad);
+    const double v = detail::interpolate(p, table, data, x, grad, cache);
     T out(v, T::DerType::Zero(values.front().derivatives().size()));
     for (std::uint32_t k = 0; k < table.axis_count; ++k) {
       const double xk = value_of(values[axes[k].var]);
@@ -397,12 +397,14 @@ template <class T, bool kPerturbed>
 void run_steps(const Program& p, std::vector<T>& values, T* stack, const Ctx<T>& ctx,
                const Perturbed& pert) {
   const double* data = kPerturbed ? pert.data : p.data.data();
+  detail::BracketCache cache;  // its slots stay unwritten until used
+  std::fill(cache.have, cache.have + p.bracket_slots, false);
   for (const Step& st : p.steps) {
     T& out = values[st.target];
     if (st.kind == StepKind::kExpression) {
       run_ops(p, st, values.data(), stack, ctx, out);
     } else if (st.kind == StepKind::kTable) {
-      out = lookup(p, p.tables[st.begin], data, values);
+      out = lookup(p, p.tables[st.begin], data, values, &cache);
     }
     if constexpr (kPerturbed) {
       const std::uint32_t k = (*pert.var_parameter)[st.target];

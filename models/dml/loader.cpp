@@ -107,6 +107,7 @@ class Loader {
     for (const xmlNode* f : functions) read_function(f);
     compile_calculations();
     order_steps();
+    assign_bracket_slots(m_.program);
     m_.eval_rank.assign(m_.variables.size(), 0);
     for (std::size_t k = 0; k < m_.program.steps.size(); ++k) {
       if (m_.program.steps[k].kind != StepKind::kLimit) {

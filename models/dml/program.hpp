@@ -82,6 +82,10 @@ struct Axis {
   // Splines: bp_count x bp_count matrix in Program::spline, row-major, mapping the data along
   // the axis to the spline's second derivatives (cubic) or breakpoint slopes (quadratic).
   std::uint32_t spline_begin = 0;
+  // Linear axes sharing input, breakpoints and limits share one bracket per evaluation (an aero
+  // database looks up alpha in the same breakpoints for most of its tables): its index into the
+  // evaluation's BracketCache, or kNone.
+  std::uint32_t bracket_slot = 0xffffffffu;
 };
 
 // Scattered data (ungriddedTable): a Delaunay triangulation of the points, each simplex with
@@ -153,12 +157,36 @@ struct Program {
   std::vector<Step> steps;  // in dependency order
   std::uint32_t max_stack = 0;
   std::uint32_t max_axes = 0;
+  std::uint32_t bracket_slots = 0;  // <= kMaxBracketSlots
+};
+
+// Where one input falls along one axis: the lower breakpoint index, the fractional position in
+// the interval (outside [0, 1] only when extrapolating) and d(fraction)/dx. No default member
+// initializers: evaluation keeps arrays of these on the stack and fills only what it uses.
+struct Bracket {
+  std::uint32_t index;
+  double fraction;
+  double slope;
+  bool single;  // one breakpoint: the axis selects it, no interpolation
+};
+
+inline constexpr std::uint32_t kMaxBracketSlots = 256;
+
+// Per-evaluation storage for shared brackets, on the evaluator's stack: a slot is computed by
+// the first table that needs it (its input is final by then: every variable is computed once,
+// before any step that reads it) and reused by the others.
+struct BracketCache {
+  Bracket slots[kMaxBracketSlots];
+  bool have[kMaxBracketSlots];
 };
 
 // Multilinear interpolation of one table at the already-read inputs x[axis]. When `gradient`
 // is not null it receives d(result)/d(x[axis]), zero along an axis whose input was clamped.
 // `data` is Program::data or a caller's perturbed copy of it (same layout).
 double interpolate(const Program& program, const Table& table, const double* data, const double* x,
-                   double* gradient);
+                   double* gradient, BracketCache* cache = nullptr);
+
+// Gives shared axes a bracket_slot (at most kMaxBracketSlots; the rest search on their own).
+void assign_bracket_slots(Program& program);
 
 }  // namespace gnomon::dml::detail

@@ -1,5 +1,8 @@
 #include <algorithm>
 #include <cstddef>
+#include <map>
+#include <tuple>
+#include <vector>
 
 #include "models/dml/program.hpp"
 
@@ -9,15 +12,6 @@ namespace {
 
 // Where x falls along one axis: the lower breakpoint index, the fractional position in the
 // interval (outside [0, 1] only when extrapolating) and d(fraction)/dx.
-// No default member initializers: interpolate_linear keeps 32 of these on the stack and fills
-// only the ones it uses, so zeroing the rest would cost more than the lookup.
-struct Bracket {
-  std::uint32_t index;
-  double fraction;
-  double slope;
-  bool single;  // one breakpoint: the axis selects it, no interpolation
-};
-
 // The index j of the interval [bp[j], bp[j+1]] holding x, for n >= 2 breakpoints: the last
 // breakpoint <= x, within [0, n-2], so x on an interior breakpoint takes the upper interval
 // and derivatives there are one-sided from above. Branch-free halving: the input moves from
@@ -84,14 +78,23 @@ double value(const double* data, const Axis* axes, const Bracket* br, std::uint3
 }
 
 double interpolate_linear(const Program& program, const Table& table, const double* data,
-                          const double* x, double* gradient) {
+                          const double* x, double* gradient, BracketCache* cache) {
   constexpr std::uint32_t kMaxAxes = 32;  // the loader rejects more
   Bracket br[kMaxAxes];
   const Axis* axes = program.axes.data() + table.axis_begin;
   const std::uint32_t n = table.axis_count;
   std::size_t base = table.data_begin;
   for (std::uint32_t k = 0; k < n; ++k) {
-    br[k] = bracket(program, axes[k], x[k]);
+    const std::uint32_t slot = axes[k].bracket_slot;
+    if (cache && slot != kNone) {
+      if (!cache->have[slot]) {
+        cache->slots[slot] = bracket(program, axes[k], x[k]);
+        cache->have[slot] = true;
+      }
+      br[k] = cache->slots[slot];
+    } else {
+      br[k] = bracket(program, axes[k], x[k]);
+    }
     base += static_cast<std::size_t>(br[k].index) * axes[k].stride;
   }
   // The value comes from the same blend for double and AD, so both agree to the last bit.
@@ -138,7 +141,7 @@ double interpolate_scattered(const Program& program, const Table& table, const d
                              const double* x, double* gradient);
 
 double interpolate(const Program& program, const Table& table, const double* data, const double* x,
-                   double* gradient) {
+                   double* gradient, BracketCache* cache) {
   switch (table.kind) {
     case TableKind::kGridded:
       return interpolate_gridded(program, table, data, x, gradient);
@@ -147,7 +150,26 @@ double interpolate(const Program& program, const Table& table, const double* dat
     case TableKind::kLinear:
       break;
   }
-  return interpolate_linear(program, table, data, x, gradient);
+  return interpolate_linear(program, table, data, x, gradient, cache);
+}
+
+void assign_bracket_slots(Program& program) {
+  // Axes alike in everything bracket() reads; a slot only for a key two or more axes share.
+  using Key = std::tuple<std::uint32_t, std::uint32_t, std::uint32_t, double, double>;
+  std::map<Key, std::vector<Axis*>> users;
+  for (const Table& t : program.tables) {
+    if (t.kind != TableKind::kLinear) continue;
+    for (std::uint32_t k = 0; k < t.axis_count; ++k) {
+      Axis& a = program.axes[t.axis_begin + k];
+      users[Key{a.var, a.bp_begin, a.bp_count, a.lo, a.hi}].push_back(&a);
+    }
+  }
+  program.bracket_slots = 0;
+  for (auto& [key, axes] : users) {
+    if (axes.size() < 2 || program.bracket_slots == kMaxBracketSlots) continue;
+    for (Axis* a : axes) a->bracket_slot = program.bracket_slots;
+    ++program.bracket_slots;
+  }
 }
 
 }  // namespace gnomon::dml::detail
