@@ -689,7 +689,7 @@ class Loader {
       Axis& a = axes[k];
       a.var = inputs[k].var;
       a.bp_count = static_cast<std::uint32_t>(bp.values.size());
-      a.bp_begin = bp_offset(grid->bp_ids[k], bp);
+      a.bp_begin = bp_offset(bp);
       a.stride = stride;
       stride *= a.bp_count;
       const double inf = std::numeric_limits<double>::infinity();
@@ -827,12 +827,14 @@ class Loader {
                      v + "'");
   }
 
-  std::uint32_t bp_offset(const std::string& id, const Breakpoints& bp) {
-    const auto it = bp_offsets_.find(id);
+  // Identical breakpoint sets (two breakpointDefs, or simple functions over the same points)
+  // are stored once, so their tables can share brackets at evaluation.
+  std::uint32_t bp_offset(const Breakpoints& bp) {
+    const auto it = bp_offsets_.find(bp.values);
     if (it != bp_offsets_.end()) return it->second;
     const auto offset = static_cast<std::uint32_t>(m_.program.breakpoints.size());
     m_.program.breakpoints.insert(m_.program.breakpoints.end(), bp.values.begin(), bp.values.end());
-    bp_offsets_.emplace(id, offset);
+    bp_offsets_.emplace(bp.values, offset);
     return offset;
   }
 
@@ -1007,7 +1009,7 @@ class Loader {
   std::vector<const xmlNode*> calc_nodes_;
   std::vector<Source> sources_;
   std::map<std::string, Breakpoints> breakpoints_;
-  std::map<std::string, std::uint32_t> bp_offsets_;
+  std::map<std::vector<double>, std::uint32_t> bp_offsets_;
   std::map<std::string, Grid> grids_;
   std::deque<Grid> anonymous_;  // stable addresses
   std::map<std::string, Scattered> scattered_;
