@@ -1,6 +1,7 @@
 # DAVE-ML (AIAA S-119) reader, checker and compiled evaluator.
 add_library(gnomon_dml STATIC
   evaluate.cpp
+  fuse_operands.cpp
   gridded_table.cpp
   loader.cpp
   mathml.cpp

@@ -85,6 +85,29 @@ T lookup(const Program& p, const detail::Table& table, const double* data,
 
 constexpr std::uint32_t kHeadroom = 2;
 
+// x = x op y for the binary ops that also come fused with their second operand, so fused and
+// unfused code do the same arithmetic.
+template <class T>
+void multiply(T& x, const T& y) {
+  if constexpr (kIsDouble<T>) {
+    x *= y;
+  } else {
+    const double u = value_of(x), w = value_of(y);
+    x = detail::ScalarOps<T>::chain2(x, y, u * w, w, u);
+  }
+}
+
+template <class T>
+void divide(T& x, const T& y) {
+  const double xv = value_of(x), yv = value_of(y);
+  if constexpr (kIsDouble<T>) {
+    x = xv / yv;
+  } else {
+    const double f = xv / yv;
+    x = detail::ScalarOps<T>::chain2(x, y, f, 1.0 / yv, -f / yv);
+  }
+}
+
 // One flat switch, each op moving the stack pointer itself: the interpreter's dispatch is most
 // of an expression's cost, so no op pays for another's operand counting.
 template <class T>
@@ -205,17 +228,10 @@ void run_ops(const Program& p, const Step& st, const T* values, T* s, const Ctx<
         x[0] -= x[1];
         --sp;
         break;
-      case OpCode::kDiv: {
-        const double xv = value_of(x[0]), yv = value_of(x[1]);
-        if constexpr (kIsDouble<T>) {
-          x[0] = xv / yv;
-        } else {
-          const double f = xv / yv;
-          x[0] = detail::ScalarOps<T>::chain2(x[0], x[1], f, 1.0 / yv, -f / yv);
-        }
+      case OpCode::kDiv:
+        divide(x[0], x[1]);
         --sp;
         break;
-      }
       case OpCode::kPow:
         x[0] = power(x[0], x[1]);
         --sp;
@@ -297,14 +313,7 @@ void run_ops(const Program& p, const Step& st, const T* values, T* s, const Ctx<
       }
       case OpCode::kMul: {
         T* y = sp - op.arg;
-        for (T* i = y + 1; i < sp; ++i) {
-          if constexpr (kIsDouble<T>) {
-            y[0] *= *i;
-          } else {
-            const double u = value_of(y[0]), w = value_of(*i);
-            y[0] = detail::ScalarOps<T>::chain2(y[0], *i, u * w, w, u);
-          }
-        }
+        for (T* i = y + 1; i < sp; ++i) multiply(y[0], *i);
         sp = y + 1;
         break;
       }
@@ -350,6 +359,45 @@ void run_ops(const Program& p, const Step& st, const T* values, T* s, const Ctx<
         break;
       case OpCode::kJump:
         pc = op.arg - 1;
+        break;
+      case OpCode::kAddV:
+        *a += values[op.arg];
+        break;
+      case OpCode::kSubV:
+        *a -= values[op.arg];
+        break;
+      case OpCode::kMulV:
+        multiply(*a, values[op.arg]);
+        break;
+      case OpCode::kDivV:
+        divide(*a, values[op.arg]);
+        break;
+      case OpCode::kGtV:
+        *a = constant<T>(value_of(*a) > value_of(values[op.arg]), ctx);
+        break;
+      case OpCode::kLtV:
+        *a = constant<T>(value_of(*a) < value_of(values[op.arg]), ctx);
+        break;
+      case OpCode::kAddK:
+        *a += constant<T>(op.value, ctx);
+        break;
+      case OpCode::kSubK:
+        *a -= constant<T>(op.value, ctx);
+        break;
+      case OpCode::kMulK:
+        multiply(*a, constant<T>(op.value, ctx));
+        break;
+      case OpCode::kDivK:
+        divide(*a, constant<T>(op.value, ctx));
+        break;
+      case OpCode::kPowK:
+        *a = power(*a, constant<T>(op.value, ctx));
+        break;
+      case OpCode::kGtK:
+        *a = constant<T>(value_of(*a) > op.value, ctx);
+        break;
+      case OpCode::kLtK:
+        *a = constant<T>(value_of(*a) < op.value, ctx);
         break;
     }
   }

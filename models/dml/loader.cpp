@@ -856,6 +856,7 @@ class Loader {
         return v;
       };
       s.depth = compile_math(calc_nodes_[i], report_, resolve, m_.program.ops);
+      fuse_operands(m_.program.ops, s.step_begin);
       s.step_end = static_cast<std::uint32_t>(m_.program.ops.size());
       m_.program.max_stack = std::max(m_.program.max_stack, s.depth);
     }

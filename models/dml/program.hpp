@@ -57,6 +57,21 @@ enum class OpCode : std::uint8_t {
   // control flow for piecewise, arg = absolute op index
   kJumpIfFalse,  // pops the condition
   kJump,
+  // A binary op whose second operand is a variable (V: values[arg]) or a constant (K: value),
+  // fused from the push before it by fuse_operands(): the same arithmetic, one dispatch less.
+  kAddV,
+  kSubV,
+  kMulV,
+  kDivV,
+  kGtV,
+  kLtV,
+  kAddK,
+  kSubK,
+  kMulK,
+  kDivK,
+  kPowK,
+  kGtK,
+  kLtK,
 };
 
 struct Op {
@@ -185,6 +200,10 @@ struct BracketCache {
 // `data` is Program::data or a caller's perturbed copy of it (same layout).
 double interpolate(const Program& program, const Table& table, const double* data, const double* x,
                    double* gradient, BracketCache* cache = nullptr);
+
+// Rewrites ops[begin, end) (one calculation) fusing each variable or constant push into the
+// binary op that consumes it, where nothing jumps between the two; remaps jump targets.
+void fuse_operands(std::vector<Op>& ops, std::size_t begin);
 
 // Gives shared axes a bracket_slot (at most kMaxBracketSlots; the rest search on their own).
 void assign_bracket_slots(Program& program);

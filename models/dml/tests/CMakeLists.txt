@@ -4,6 +4,7 @@ add_executable(gnomon_dml_tests
   cli_check_sweep_test.cpp
   cli_test.cpp
   conformance_test.cpp
+  fuse_operands_test.cpp
   hand_values_test.cpp
   jacobian_test.cpp
   large_model_test.cpp
