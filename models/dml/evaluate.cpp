@@ -58,6 +58,11 @@ T power(const T& a, const T& b) {
 template <class T>
 T lookup(const Program& p, const detail::Table& table, const double* data,
          const std::vector<T>& values, detail::BracketCache* cache) {
+  if constexpr (kIsDouble<T>) {
+    if (table.kind == detail::TableKind::kLinear) {
+      return detail::interpolate_linear_value(p, table, data, values.data(), cache);
+    }
+  }
   double x[32];
   const detail::Axis* axes = p.axes.data() + table.axis_begin;
   for (std::uint32_t k = 0; k < table.axis_count; ++k) x[k] = value_of(values[axes[k].var]);
@@ -393,6 +398,11 @@ void run_ops(const Program& p, const Step& st, const T* values, T* s, const Ctx<
       case OpCode::kPowK:
         *a = power(*a, constant<T>(op.value, ctx));
         break;
+      case OpCode::kSquare: {
+        const double v = value_of(*a);
+        *a = unary(*a, v * v, [&] { return 2.0 * v; });
+        break;
+      }
       case OpCode::kGtK:
         *a = constant<T>(value_of(*a) > op.value, ctx);
         break;

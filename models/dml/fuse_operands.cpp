@@ -28,7 +28,8 @@ OpCode fused(const Op& push, const Op& binary) {
     case OpCode::kLt:
       return var ? OpCode::kLtV : OpCode::kLtK;
     case OpCode::kPow:
-      return var ? binary.code : OpCode::kPowK;
+      if (var) return binary.code;
+      return push.value == 2.0 ? OpCode::kSquare : OpCode::kPowK;
     default:
       return binary.code;
   }

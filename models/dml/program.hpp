@@ -72,6 +72,7 @@ enum class OpCode : std::uint8_t {
   kPowK,
   kGtK,
   kLtK,
+  kSquare,  // power with the constant exponent 2: x * x, the correctly rounded square
 };
 
 struct Op {
@@ -204,6 +205,11 @@ double interpolate(const Program& program, const Table& table, const double* dat
 // Rewrites ops[begin, end) (one calculation) fusing each variable or constant push into the
 // binary op that consumes it, where nothing jumps between the two; remaps jump targets.
 void fuse_operands(std::vector<Op>& ops, std::size_t begin);
+
+// The same value for a kLinear table, reading each axis's input at values[axis.var] (the double
+// evaluator's path: no gradient, no copy of the inputs).
+double interpolate_linear_value(const Program& program, const Table& table, const double* data,
+                                const double* values, BracketCache* cache);
 
 // Gives shared axes a bracket_slot (at most kMaxBracketSlots; the rest search on their own).
 void assign_bracket_slots(Program& program);

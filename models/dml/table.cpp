@@ -55,9 +55,11 @@ double blend(const double* data, const Axis* axes, const Bracket* br, std::uint3
 }
 
 // blend() unrolled for the one to three axes most tables have, in the same order of
-// operations, so the result is the same to the last bit.
-double value(const double* data, const Axis* axes, const Bracket* br, std::uint32_t n,
-             std::size_t base) {
+// operations, so the result is the same to the last bit. Always inlined: it is on every
+// lookup, and GCC 12 otherwise warns that the caller's partly filled bracket array may be
+// read uninitialized.
+[[gnu::always_inline]] inline double value(const double* data, const Axis* axes, const Bracket* br,
+                                           std::uint32_t n, std::size_t base) {
   bool any_single = false;
   for (std::uint32_t k = 0; k < n; ++k) any_single = any_single || br[k].single;
   if (any_single || n > 3) return blend(data, axes, br, 0, n, base);
@@ -77,26 +79,37 @@ double value(const double* data, const Axis* axes, const Bracket* br, std::uint3
   return lower + br[0].fraction * (lerp_mid(axes[0].stride) - lower);
 }
 
+// Fills br[0, n) and returns the data offset of the cell's lower corner; x_of(k) is the input
+// along axis k, read only when that axis's bracket is not cached yet.
+template <class XOf>
+std::size_t brackets(const Program& program, const Table& table, std::uint32_t n, XOf x_of,
+                     BracketCache* cache, Bracket* br) {
+  const Axis* axes = program.axes.data() + table.axis_begin;
+  std::size_t base = table.data_begin;
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const std::uint32_t slot = axes[k].bracket_slot;
+    if (cache && slot != kNone) {
+      if (!cache->have[slot]) {
+        cache->slots[slot] = bracket(program, axes[k], x_of(k));
+        cache->have[slot] = true;
+      }
+      br[k] = cache->slots[slot];
+    } else {
+      br[k] = bracket(program, axes[k], x_of(k));
+    }
+    base += static_cast<std::size_t>(br[k].index) * axes[k].stride;
+  }
+  return base;
+}
+
 double interpolate_linear(const Program& program, const Table& table, const double* data,
                           const double* x, double* gradient, BracketCache* cache) {
   constexpr std::uint32_t kMaxAxes = 32;  // the loader rejects more
   Bracket br[kMaxAxes];
   const Axis* axes = program.axes.data() + table.axis_begin;
   const std::uint32_t n = table.axis_count;
-  std::size_t base = table.data_begin;
-  for (std::uint32_t k = 0; k < n; ++k) {
-    const std::uint32_t slot = axes[k].bracket_slot;
-    if (cache && slot != kNone) {
-      if (!cache->have[slot]) {
-        cache->slots[slot] = bracket(program, axes[k], x[k]);
-        cache->have[slot] = true;
-      }
-      br[k] = cache->slots[slot];
-    } else {
-      br[k] = bracket(program, axes[k], x[k]);
-    }
-    base += static_cast<std::size_t>(br[k].index) * axes[k].stride;
-  }
+  const std::size_t base = brackets(
+      program, table, n, [x](std::uint32_t k) { return x[k]; }, cache, br);
   // The value comes from the same blend for double and AD, so both agree to the last bit.
   const double result = value(data, axes, br, n, base);
   if (!gradient) return result;
@@ -134,6 +147,17 @@ double interpolate_linear(const Program& program, const Table& table, const doub
 }
 
 }  // namespace
+
+double interpolate_linear_value(const Program& program, const Table& table, const double* data,
+                                const double* values, BracketCache* cache) {
+  constexpr std::uint32_t kMaxAxes = 32;
+  Bracket br[kMaxAxes];
+  const Axis* axes = program.axes.data() + table.axis_begin;
+  const std::uint32_t n = table.axis_count;
+  const std::size_t base = brackets(
+      program, table, n, [&](std::uint32_t k) { return values[axes[k].var]; }, cache, br);
+  return value(data, axes, br, n, base);
+}
 
 double interpolate_gridded(const Program& program, const Table& table, const double* data,
                            const double* x, double* gradient);

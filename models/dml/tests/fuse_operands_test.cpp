@@ -73,12 +73,14 @@ TEST(FuseOperands, FusesPushesAndRemapsJumps) {
 }
 
 TEST(FuseOperands, FusedOpsCarryDerivatives) {
-  // y = 3x - x/2 + x^2 - x*x + (x > 1) + 4/x ... d/dx at x = 2: 3 - 0.5 + 4 - 4 + 0 - 1 = 1.5.
+  // y = 3x - x/2 + x^2 + x^3 - x*x + (x > 1) + 4/x (MulK, DivK, Square, PowK, MulV, GtK,
+  // DivV); d/dx at x = 2: 3 - 0.5 + 4 + 12 - 4 + 0 - 1 = 13.5.
   const Model m =
       one_calculation("fuse_ad.dml",
                       "<apply><plus/><apply><times/><ci>x</ci><cn>3</cn></apply>"
                       "<apply><minus/><apply><divide/><ci>x</ci><cn>2</cn></apply></apply>"
                       "<apply><power/><ci>x</ci><cn>2</cn></apply>"
+                      "<apply><power/><ci>x</ci><cn>3</cn></apply>"
                       "<apply><minus/><apply><times/><ci>x</ci><ci>x</ci></apply></apply>"
                       "<apply><gt/><ci>x</ci><cn>1</cn></apply>"
                       "<apply><divide/><cn>4</cn><ci>x</ci></apply></apply>");
@@ -86,8 +88,8 @@ TEST(FuseOperands, FusedOpsCarryDerivatives) {
   v[m.index("x")] = AD(2.0, 1, 0);
   m.evaluate(v);
   const AD& y = v[m.index("y")];
-  EXPECT_DOUBLE_EQ(y.value(), 6.0 - 1.0 + 4.0 - 4.0 + 1.0 + 2.0);
-  EXPECT_DOUBLE_EQ(y.derivatives()(0), 1.5);
+  EXPECT_DOUBLE_EQ(y.value(), 6.0 - 1.0 + 4.0 + 8.0 - 4.0 + 1.0 + 2.0);
+  EXPECT_DOUBLE_EQ(y.derivatives()(0), 13.5);
   EXPECT_EQ(y_at(m, 2.0), y.value());
 }
 
