@@ -370,13 +370,25 @@ int info(const std::vector<std::string>& args) {
     for (const std::size_t i : m.declared_inputs()) {
       const dml::VariableInfo& v = m.variables()[i];
       std::cout << "    " << v.var_id << " (" << v.name << ")" << units_of(v) << ", initial "
-                << number(v.initial_value) << "\n";
+                << number(v.initial_value) << (v.is_control ? ", control" : "")
+                << (v.is_disturbance ? ", disturbance" : "") << "\n";
     }
     std::cout << "  outputs:\n";
     for (const std::size_t i : m.outputs()) {
       const dml::VariableInfo& v = m.variables()[i];
       std::cout << "    " << v.var_id << " (" << v.name << ")" << units_of(v) << "\n";
     }
+    // isState/isStateDeriv mark the variables a linear model is built around.
+    const auto flagged = [&](const char* title, bool dml::VariableInfo::*flag) {
+      std::string list;
+      for (const dml::VariableInfo& v : m.variables()) {
+        if (v.*flag) list += " " + v.var_id;
+      }
+      if (!list.empty()) std::cout << "  " << title << ":" << list << "\n";
+    };
+    flagged("states", &dml::VariableInfo::is_state);
+    flagged("state derivatives", &dml::VariableInfo::is_state_deriv);
+    flagged("standard AIAA names", &dml::VariableInfo::is_std_aiaa);
     std::cout << "  tables: " << m.tables().size() << "\n";
     for (const dml::TableInfo& t : m.tables()) {
       std::cout << "    " << t.output << " = " << t.id << "(";

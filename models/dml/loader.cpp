@@ -374,8 +374,11 @@ class Loader {
       const std::string_view name = local_name(c);
       if (name == "description") {
         v.description = trimmed(own_text(c));
-      } else if (name == "isInput") {
+      } else if (name == "isInput" || name == "isControl" || name == "isDisturbance") {
+        // The DTD allows one of the three; each marks a signal the caller feeds.
         v.declared_input = true;
+        v.is_control = v.is_control || name == "isControl";
+        v.is_disturbance = v.is_disturbance || name == "isDisturbance";
       } else if (name == "isOutput") {
         v.is_output = true;
       } else if (name == "isStdAIAA") {
@@ -862,9 +865,12 @@ class Loader {
     }
     for (std::size_t i = 0; i < m_.variables.size(); ++i) {
       m_.variables[i].is_input = sources_[i].kind == Source::kNone;
-      if (m_.variables[i].declared_input && !m_.variables[i].is_input) {
-        report_.fail(m_.variables[i].line,
-                     "variable '" + m_.variables[i].var_id + "' is marked isInput but is computed");
+      const VariableInfo& v = m_.variables[i];
+      if (v.declared_input && !v.is_input) {
+        const char* flag = v.is_control       ? "isControl"
+                           : v.is_disturbance ? "isDisturbance"
+                                              : "isInput";
+        report_.fail(v.line, "variable '" + v.var_id + "' is marked " + flag + " but is computed");
       }
     }
   }

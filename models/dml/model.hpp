@@ -38,7 +38,10 @@ struct VariableInfo {
   bool is_std_aiaa = false;
   bool is_state = false;        // <isState/>
   bool is_state_deriv = false;  // <isStateDeriv/>
-  bool declared_input = false;  // <isInput/>: is_input and meant to be fed by the caller
+  // <isInput/>, <isControl/> or <isDisturbance/>: is_input and meant to be fed by the caller
+  bool declared_input = false;
+  bool is_control = false;      // <isControl/>: a control input (DAVE-ML 2.0)
+  bool is_disturbance = false;  // <isDisturbance/>: a disturbance input (DAVE-ML 2.0)
   // minValue/maxValue: DAVE-ML saturation limits, applied whenever the variable is evaluated.
   double min_value = -std::numeric_limits<double>::infinity();
   double max_value = std::numeric_limits<double>::infinity();
@@ -182,7 +185,8 @@ class Model {
   std::vector<CheckShot> run_check_cases() const;
   std::size_t check_case_count() const;
 
-  // Indices of the variables flagged <isInput/> and <isOutput/>, in file order.
+  // Indices of the variables flagged <isInput/> (or isControl, isDisturbance) and
+  // <isOutput/>, in file order.
   std::vector<std::size_t> declared_inputs() const;
   std::vector<std::size_t> outputs() const;
 

@@ -13,6 +13,7 @@ add_executable(gnomon_dml_tests
   synthetic_test.cpp
   table_test.cpp
   uncertainty_test.cpp
+  variable_flags_test.cpp
   ${PROJECT_SOURCE_DIR}/apps/gnomon/cmd_dml.cpp)
 target_link_libraries(gnomon_dml_tests PRIVATE gnomon_dml gnomon_harness GTest::gtest_main)
 target_compile_definitions(gnomon_dml_tests PRIVATE

@@ -15,7 +15,8 @@ namespace {
 // T(a) = 10 a over the breakpoints 0, 1, 2, 4; U(a, b) = 10 a + b over the same breakpoints
 // twice. A, B, C read T; D reads U. A and D's first axis share a bracket (input x, limits
 // [0, 4]); B extrapolates, so its limits differ; C's input is y = 2x, another variable.
-Model shared_model() {
+// `file`: one name per test, as ctest runs tests in parallel processes.
+Model shared_model(const std::string& file) {
   const std::string var = "<variableDef name=\"v\" varID=\"v\" units=\"nd\"/>\n";
   std::string body =
       "<variableDef name=\"x\" varID=\"x\" units=\"nd\"><isInput/></variableDef>\n"
@@ -42,11 +43,11 @@ Model shared_model() {
   body += fn("B", "<independentVarRef varID=\"x\" extrapolate=\"both\"/>", "T");
   body += fn("C", "<independentVarRef varID=\"y\"/>", "T");
   body += fn("D", "<independentVarRef varID=\"x\"/><independentVarRef varID=\"z\"/>", "U");
-  return Model::load(test::write_temp("shared_brackets.dml", test::dave(body)));
+  return Model::load(test::write_temp(file, test::dave(body)));
 }
 
 TEST(Table, SharedBracketsKeepEachAxisOwnLimitsAndInput) {
-  const Model m = shared_model();
+  const Model m = shared_model("shared_brackets_values.dml");
   std::vector<double> v = m.initial_values<double>();
   const std::size_t x = m.index("x"), z = m.index("z");
   const std::size_t a = m.index("A"), b = m.index("B"), c = m.index("C"), d = m.index("D");
@@ -67,7 +68,7 @@ TEST(Table, SharedBracketsKeepEachAxisOwnLimitsAndInput) {
 }
 
 TEST(Table, SharedBracketsCarryEachAxisOwnDerivative) {
-  const Model m = shared_model();
+  const Model m = shared_model("shared_brackets_derivatives.dml");
   std::vector<AD> v = m.initial_values<AD>();
   const std::size_t x = m.index("x"), z = m.index("z");
   // x = 3: A, B slope 10 (B's slope is the same inside), C's input y = 6 is held at 4: zero;
