@@ -304,6 +304,7 @@ int eval(const std::vector<std::string>& args) {
   try {
     const dml::Model m = dml::Model::load(file);
     std::vector<double> v = m.initial_values<double>();
+    std::vector<bool> given(v.size(), false);  // a second NAME=VALUE would silently win
     for (std::size_t k = 1; k < rest.size(); ++k) {
       const std::string& arg = rest[k];
       const auto eq = arg.find('=');
@@ -320,6 +321,11 @@ int eval(const std::vector<std::string>& args) {
                   << "'\n";
         return kBadInput;
       }
+      if (given[*index]) {
+        std::cerr << "gnomon dml eval: '" << key << "' is given twice\n";
+        return kBadInput;
+      }
+      given[*index] = true;
       v[*index] = *value;
     }
     std::vector<std::size_t> shown;

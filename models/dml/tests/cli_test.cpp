@@ -84,6 +84,10 @@ TEST(Cli, EvalRejectsUnknownNamesAndBadNumbers) {
   EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1);
   const auto computed = run({"eval", data_file("F16_prop.dml"), "FEX=1"});
   EXPECT_EQ(computed.status, 2);
+  const auto twice = run({"eval", data_file("F16_prop.dml"), "PWR=50", "PWR=60"});
+  EXPECT_EQ(twice.status, 2);
+  EXPECT_EQ(twice.err, "gnomon dml eval: 'PWR' is given twice\n");
+  EXPECT_TRUE(twice.out.empty()) << twice.out;
 }
 
 TEST(Cli, InfoListsInputsOutputsAndTables) {
