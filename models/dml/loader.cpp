@@ -928,12 +928,15 @@ class Loader {
   }
 
   // checkInputs name variables by their name attribute; accept a varID too.
+  // DAVE-ML 1.x files name internal values by <signalID>, the varID under its older name.
   std::uint32_t signal_variable(const xmlNode* signal) {
-    if (const xmlNode* id = find_child(signal, "varID")) {
-      return variable(trimmed(own_text(id)), id, "check signal");
-    }
+    const xmlNode* id = find_child(signal, "varID");
+    if (!id) id = find_child(signal, "signalID");
+    if (id) return variable(trimmed(own_text(id)), id, "check signal");
     const xmlNode* name = find_child(signal, "signalName");
-    if (!name) report_.fail(signal, "check signal has neither <signalName> nor <varID>");
+    if (!name) {
+      report_.fail(signal, "check signal has none of <signalName>, <varID> or <signalID>");
+    }
     const std::string text = trimmed(own_text(name));
     for (std::size_t i = 0; i < m_.variables.size(); ++i) {
       if (m_.variables[i].name == text) return static_cast<std::uint32_t>(i);
