@@ -88,6 +88,7 @@ T lookup(const Program& p, const detail::Table& table, const double* data,
   }
 }
 
+// Slots below the first stack value: run_ops forms sp - 2 before it knows the op's arity.
 constexpr std::uint32_t kHeadroom = 2;
 
 // x = x op y for the binary ops that also come fused with their second operand, so fused and
