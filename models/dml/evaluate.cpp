@@ -88,8 +88,10 @@ T lookup(const Program& p, const detail::Table& table, const double* data,
   }
 }
 
-// Slots below the first stack value: run_ops forms sp - 2 before it knows the op's arity.
-constexpr std::uint32_t kHeadroom = 2;
+// Memory slots run_ops needs beyond the program's max_stack: it keeps the topmost value in a
+// local, so memory holds the others plus the placeholder the first push stores, and an n-ary
+// op spills the topmost value back before combining its operands.
+constexpr std::uint32_t kSpill = 1;
 
 // x = x op y for the binary ops that also come fused with their second operand, so fused and
 // unfused code do the same arithmetic.
@@ -115,216 +117,224 @@ void divide(T& x, const T& y) {
 }
 
 // One flat switch, each op moving the stack pointer itself: the interpreter's dispatch is most
-// of an expression's cost, so no op pays for another's operand counting.
+// of an expression's cost, so no op pays for another's operand counting. The topmost value
+// lives in `tos`, out of memory: most ops read and replace it, and a value that goes through
+// memory on every op waits on a store and a load each time.
 template <class T>
 void run_ops(const Program& p, const Step& st, const T* values, T* s, const Ctx<T>& ctx, T& out) {
   const detail::Op* ops = p.ops.data();
-  T* sp = s;  // one past the topmost value
+  T tos = constant<T>(0.0, ctx);  // the topmost value
+  T* sp = s;                      // one past the values below it
   for (std::uint32_t pc = st.begin; pc < st.end; ++pc) {
     const detail::Op& op = ops[pc];
-    T* a = sp - 1;  // the topmost operand of a unary op
-    T* x = sp - 2;  // the first operand of a binary op
     switch (op.code) {
       case OpCode::kConst:
-        *sp++ = constant<T>(op.value, ctx);
+        *sp++ = tos;
+        tos = constant<T>(op.value, ctx);
         break;
       case OpCode::kVar:
-        *sp++ = values[op.arg];
+        *sp++ = tos;
+        tos = values[op.arg];
         break;
       case OpCode::kNeg:
-        *a = -*a;
+        tos = -tos;
         break;
       case OpCode::kAbs:
-        if (value_of(*a) < 0.0) *a = -*a;
+        if (value_of(tos) < 0.0) tos = -tos;
         break;
       case OpCode::kSqrt: {
-        const double f = std::sqrt(value_of(*a));
-        *a = unary(*a, f, [&] { return 0.5 / f; });
+        const double f = std::sqrt(value_of(tos));
+        tos = unary(tos, f, [&] { return 0.5 / f; });
         break;
       }
       case OpCode::kExp: {
-        const double f = std::exp(value_of(*a));
-        *a = unary(*a, f, [&] { return f; });
+        const double f = std::exp(value_of(tos));
+        tos = unary(tos, f, [&] { return f; });
         break;
       }
       case OpCode::kLn: {
-        const double v = value_of(*a);
-        *a = unary(*a, std::log(v), [&] { return 1.0 / v; });
+        const double v = value_of(tos);
+        tos = unary(tos, std::log(v), [&] { return 1.0 / v; });
         break;
       }
       case OpCode::kLog10: {
-        const double v = value_of(*a);
-        *a = unary(*a, std::log10(v), [&] { return 1.0 / (v * std::numbers::ln10); });
+        const double v = value_of(tos);
+        tos = unary(tos, std::log10(v), [&] { return 1.0 / (v * std::numbers::ln10); });
         break;
       }
       case OpCode::kFloor:
-        *a = constant<T>(std::floor(value_of(*a)), ctx);
+        tos = constant<T>(std::floor(value_of(tos)), ctx);
         break;
       case OpCode::kCeil:
-        *a = constant<T>(std::ceil(value_of(*a)), ctx);
+        tos = constant<T>(std::ceil(value_of(tos)), ctx);
         break;
       case OpCode::kSin: {
-        const double v = value_of(*a);
-        *a = unary(*a, std::sin(v), [&] { return std::cos(v); });
+        const double v = value_of(tos);
+        tos = unary(tos, std::sin(v), [&] { return std::cos(v); });
         break;
       }
       case OpCode::kCos: {
-        const double v = value_of(*a);
-        *a = unary(*a, std::cos(v), [&] { return -std::sin(v); });
+        const double v = value_of(tos);
+        tos = unary(tos, std::cos(v), [&] { return -std::sin(v); });
         break;
       }
       case OpCode::kTan: {
-        const double f = std::tan(value_of(*a));
-        *a = unary(*a, f, [&] { return 1.0 + f * f; });
+        const double f = std::tan(value_of(tos));
+        tos = unary(tos, f, [&] { return 1.0 + f * f; });
         break;
       }
       case OpCode::kAsin: {
-        const double v = value_of(*a);
-        *a = unary(*a, std::asin(v), [&] { return 1.0 / std::sqrt(1.0 - v * v); });
+        const double v = value_of(tos);
+        tos = unary(tos, std::asin(v), [&] { return 1.0 / std::sqrt(1.0 - v * v); });
         break;
       }
       case OpCode::kAcos: {
-        const double v = value_of(*a);
-        *a = unary(*a, std::acos(v), [&] { return -1.0 / std::sqrt(1.0 - v * v); });
+        const double v = value_of(tos);
+        tos = unary(tos, std::acos(v), [&] { return -1.0 / std::sqrt(1.0 - v * v); });
         break;
       }
       case OpCode::kAtan: {
-        const double v = value_of(*a);
-        *a = unary(*a, std::atan(v), [&] { return 1.0 / (1.0 + v * v); });
+        const double v = value_of(tos);
+        tos = unary(tos, std::atan(v), [&] { return 1.0 / (1.0 + v * v); });
         break;
       }
       case OpCode::kSec: {
-        const double v = value_of(*a), c = std::cos(v);
-        *a = unary(*a, 1.0 / c, [&] { return std::sin(v) / (c * c); });
+        const double v = value_of(tos), c = std::cos(v);
+        tos = unary(tos, 1.0 / c, [&] { return std::sin(v) / (c * c); });
         break;
       }
       case OpCode::kCsc: {
-        const double v = value_of(*a), sn = std::sin(v);
-        *a = unary(*a, 1.0 / sn, [&] { return -std::cos(v) / (sn * sn); });
+        const double v = value_of(tos), sn = std::sin(v);
+        tos = unary(tos, 1.0 / sn, [&] { return -std::cos(v) / (sn * sn); });
         break;
       }
       case OpCode::kCot: {
-        const double v = value_of(*a), sn = std::sin(v);
-        *a = unary(*a, std::cos(v) / sn, [&] { return -1.0 / (sn * sn); });
+        const double v = value_of(tos), sn = std::sin(v);
+        tos = unary(tos, std::cos(v) / sn, [&] { return -1.0 / (sn * sn); });
         break;
       }
       case OpCode::kAsec: {
-        const double v = value_of(*a);
-        *a = unary(*a, std::acos(1.0 / v),
-                   [&] { return 1.0 / (std::abs(v) * std::sqrt(v * v - 1.0)); });
+        const double v = value_of(tos);
+        tos = unary(tos, std::acos(1.0 / v),
+                    [&] { return 1.0 / (std::abs(v) * std::sqrt(v * v - 1.0)); });
         break;
       }
       case OpCode::kAcsc: {
-        const double v = value_of(*a);
-        *a = unary(*a, std::asin(1.0 / v),
-                   [&] { return -1.0 / (std::abs(v) * std::sqrt(v * v - 1.0)); });
+        const double v = value_of(tos);
+        tos = unary(tos, std::asin(1.0 / v),
+                    [&] { return -1.0 / (std::abs(v) * std::sqrt(v * v - 1.0)); });
         break;
       }
       case OpCode::kAcot: {
         // The principal value in (-pi/2, pi/2], as atan(1/x); arccot(0) = pi/2.
-        const double v = value_of(*a);
+        const double v = value_of(tos);
         const double f = v == 0.0 ? std::numbers::pi / 2.0 : std::atan(1.0 / v);
-        *a = unary(*a, f, [&] { return -1.0 / (1.0 + v * v); });
+        tos = unary(tos, f, [&] { return -1.0 / (1.0 + v * v); });
         break;
       }
       case OpCode::kNot:
-        *a = constant<T>(value_of(*a) == 0.0 ? 1.0 : 0.0, ctx);
+        tos = constant<T>(value_of(tos) == 0.0 ? 1.0 : 0.0, ctx);
         break;
       case OpCode::kSub:
-        x[0] -= x[1];
-        --sp;
+        sp[-1] -= tos;
+        tos = *--sp;
         break;
       case OpCode::kDiv:
-        divide(x[0], x[1]);
-        --sp;
+        divide(sp[-1], tos);
+        tos = *--sp;
         break;
       case OpCode::kPow:
-        x[0] = power(x[0], x[1]);
-        --sp;
+        sp[-1] = power(sp[-1], tos);
+        tos = *--sp;
         break;
       case OpCode::kRoot: {
         // x^(1/n); an odd integer degree takes the real root of a negative x.
-        const double xv = value_of(x[0]), yv = value_of(x[1]);
+        const double xv = value_of(sp[-1]), yv = value_of(tos);
         const bool odd = std::fmod(yv, 2.0) == 1.0;
         const double f = !(yv > 0.0)         ? std::numeric_limits<double>::quiet_NaN()
                          : (xv < 0.0 && odd) ? -std::pow(-xv, 1.0 / yv)
                                              : std::pow(xv, 1.0 / yv);
         if constexpr (kIsDouble<T>) {
-          x[0] = f;
+          sp[-1] = f;
         } else {
           const double fx = xv == 0.0 ? 0.0 : f / (yv * xv);
-          const bool n_varies = !x[1].derivatives().isZero(0.0);
+          const bool n_varies = !tos.derivatives().isZero(0.0);
           const double fn = n_varies && xv > 0.0 ? -f * std::log(xv) / (yv * yv) : 0.0;
-          x[0] = detail::ScalarOps<T>::chain2(x[0], x[1], f, fx, fn);
+          sp[-1] = detail::ScalarOps<T>::chain2(sp[-1], tos, f, fx, fn);
         }
-        --sp;
+        tos = *--sp;
         break;
       }
       case OpCode::kRem: {
         // MathML rem with C's sign convention: a - b trunc(a/b), the sign of a.
-        const double xv = value_of(x[0]), yv = value_of(x[1]);
+        const double xv = value_of(sp[-1]), yv = value_of(tos);
         if constexpr (kIsDouble<T>) {
-          x[0] = std::fmod(xv, yv);
+          sp[-1] = std::fmod(xv, yv);
         } else {
-          x[0] = detail::ScalarOps<T>::chain2(x[0], x[1], std::fmod(xv, yv), 1.0,
-                                              -std::trunc(xv / yv));
+          sp[-1] = detail::ScalarOps<T>::chain2(sp[-1], tos, std::fmod(xv, yv), 1.0,
+                                                -std::trunc(xv / yv));
         }
-        --sp;
+        tos = *--sp;
         break;
       }
       case OpCode::kQuotient:
-        x[0] = constant<T>(std::trunc(value_of(x[0]) / value_of(x[1])), ctx);
-        --sp;
+        sp[-1] = constant<T>(std::trunc(value_of(sp[-1]) / value_of(tos)), ctx);
+        tos = *--sp;
         break;
       case OpCode::kAtan2: {
-        const double xv = value_of(x[0]), yv = value_of(x[1]);
+        const double xv = value_of(sp[-1]), yv = value_of(tos);
         if constexpr (kIsDouble<T>) {
-          x[0] = std::atan2(xv, yv);
+          sp[-1] = std::atan2(xv, yv);
         } else {
           const double r2 = xv * xv + yv * yv;
-          x[0] = detail::ScalarOps<T>::chain2(x[0], x[1], std::atan2(xv, yv), yv / r2, -xv / r2);
+          sp[-1] = detail::ScalarOps<T>::chain2(sp[-1], tos, std::atan2(xv, yv), yv / r2, -xv / r2);
         }
-        --sp;
+        tos = *--sp;
         break;
       }
       case OpCode::kLt:
-        x[0] = constant<T>(value_of(x[0]) < value_of(x[1]), ctx);
-        --sp;
+        sp[-1] = constant<T>(value_of(sp[-1]) < value_of(tos), ctx);
+        tos = *--sp;
         break;
       case OpCode::kLe:
-        x[0] = constant<T>(value_of(x[0]) <= value_of(x[1]), ctx);
-        --sp;
+        sp[-1] = constant<T>(value_of(sp[-1]) <= value_of(tos), ctx);
+        tos = *--sp;
         break;
       case OpCode::kGt:
-        x[0] = constant<T>(value_of(x[0]) > value_of(x[1]), ctx);
-        --sp;
+        sp[-1] = constant<T>(value_of(sp[-1]) > value_of(tos), ctx);
+        tos = *--sp;
         break;
       case OpCode::kGe:
-        x[0] = constant<T>(value_of(x[0]) >= value_of(x[1]), ctx);
-        --sp;
+        sp[-1] = constant<T>(value_of(sp[-1]) >= value_of(tos), ctx);
+        tos = *--sp;
         break;
       case OpCode::kEq:
-        x[0] = constant<T>(value_of(x[0]) == value_of(x[1]), ctx);
-        --sp;
+        sp[-1] = constant<T>(value_of(sp[-1]) == value_of(tos), ctx);
+        tos = *--sp;
         break;
       case OpCode::kNe:
-        x[0] = constant<T>(value_of(x[0]) != value_of(x[1]), ctx);
-        --sp;
+        sp[-1] = constant<T>(value_of(sp[-1]) != value_of(tos), ctx);
+        tos = *--sp;
         break;
       case OpCode::kAdd: {
+        *sp++ = tos;
         T* y = sp - op.arg;
         for (T* i = y + 1; i < sp; ++i) y[0] += *i;
-        sp = y + 1;
+        tos = y[0];
+        sp = y;
         break;
       }
       case OpCode::kMul: {
+        *sp++ = tos;
         T* y = sp - op.arg;
         for (T* i = y + 1; i < sp; ++i) multiply(y[0], *i);
-        sp = y + 1;
+        tos = y[0];
+        sp = y;
         break;
       }
       case OpCode::kMin:
       case OpCode::kMax: {
+        *sp++ = tos;
         T* y = sp - op.arg;
         std::uint32_t best = 0;
         for (std::uint32_t i = 1; i < op.arg; ++i) {
@@ -332,87 +342,96 @@ void run_ops(const Program& p, const Step& st, const T* values, T* s, const Ctx<
           if (op.code == OpCode::kMin ? v < b : v > b) best = i;
         }
         if (best != 0) y[0] = y[best];
-        sp = y + 1;
+        tos = y[0];
+        sp = y;
         break;
       }
       case OpCode::kAnd: {
+        *sp++ = tos;
         T* y = sp - op.arg;
         bool all = true;
         for (std::uint32_t i = 0; i < op.arg; ++i) all = all && value_of(y[i]) != 0.0;
         y[0] = constant<T>(all, ctx);
-        sp = y + 1;
+        tos = y[0];
+        sp = y;
         break;
       }
       case OpCode::kXor: {
+        *sp++ = tos;
         T* y = sp - op.arg;
         bool odd = false;
         for (std::uint32_t i = 0; i < op.arg; ++i) odd = odd != (value_of(y[i]) != 0.0);
         y[0] = constant<T>(odd, ctx);
-        sp = y + 1;
+        tos = y[0];
+        sp = y;
         break;
       }
       case OpCode::kOr: {
+        *sp++ = tos;
         T* y = sp - op.arg;
         bool any = false;
         for (std::uint32_t i = 0; i < op.arg; ++i) any = any || value_of(y[i]) != 0.0;
         y[0] = constant<T>(any, ctx);
-        sp = y + 1;
+        tos = y[0];
+        sp = y;
         break;
       }
-      case OpCode::kJumpIfFalse:
-        --sp;
-        if (value_of(*sp) == 0.0) pc = op.arg - 1;
+      case OpCode::kJumpIfFalse: {
+        const bool skip = value_of(tos) == 0.0;
+        tos = *--sp;
+        if (skip) pc = op.arg - 1;
         break;
+      }
       case OpCode::kJump:
         pc = op.arg - 1;
         break;
       case OpCode::kAddV:
-        *a += values[op.arg];
+        tos += values[op.arg];
         break;
       case OpCode::kSubV:
-        *a -= values[op.arg];
+        tos -= values[op.arg];
         break;
       case OpCode::kMulV:
-        multiply(*a, values[op.arg]);
+        multiply(tos, values[op.arg]);
         break;
       case OpCode::kDivV:
-        divide(*a, values[op.arg]);
+        divide(tos, values[op.arg]);
         break;
       case OpCode::kGtV:
-        *a = constant<T>(value_of(*a) > value_of(values[op.arg]), ctx);
+        tos = constant<T>(value_of(tos) > value_of(values[op.arg]), ctx);
         break;
       case OpCode::kLtV:
-        *a = constant<T>(value_of(*a) < value_of(values[op.arg]), ctx);
+        tos = constant<T>(value_of(tos) < value_of(values[op.arg]), ctx);
         break;
       case OpCode::kAddK:
-        *a += constant<T>(op.value, ctx);
+        tos += constant<T>(op.value, ctx);
         break;
       case OpCode::kSubK:
-        *a -= constant<T>(op.value, ctx);
+        tos -= constant<T>(op.value, ctx);
         break;
       case OpCode::kMulK:
-        multiply(*a, constant<T>(op.value, ctx));
+        multiply(tos, constant<T>(op.value, ctx));
         break;
       case OpCode::kDivK:
-        divide(*a, constant<T>(op.value, ctx));
+        divide(tos, constant<T>(op.value, ctx));
         break;
       case OpCode::kPowK:
-        *a = power(*a, constant<T>(op.value, ctx));
+        tos = power(tos, constant<T>(op.value, ctx));
         break;
       case OpCode::kSquare: {
-        const double v = value_of(*a);
-        *a = unary(*a, v * v, [&] { return 2.0 * v; });
+        const double v = value_of(tos);
+        tos = unary(tos, v * v, [&] { return 2.0 * v; });
         break;
       }
       case OpCode::kGtK:
-        *a = constant<T>(value_of(*a) > op.value, ctx);
+        tos = constant<T>(value_of(tos) > op.value, ctx);
         break;
       case OpCode::kLtK:
-        *a = constant<T>(value_of(*a) < op.value, ctx);
+        tos = constant<T>(value_of(tos) < op.value, ctx);
         break;
     }
   }
-  out = s[0];
+  out = tos;
 }
 
 template <class T>
@@ -505,21 +524,19 @@ void evaluate_impl(const Model::Impl& m, std::vector<T>& values, const Perturbed
       perturb(values[var], param, pert.samples[k], ctx);
     }
   }
-  // The stack starts kHeadroom slots in, so run_ops may form its operand pointers below the
-  // top before checking what the op needs.
+  const std::uint32_t slots = p.max_stack + kSpill;
   if constexpr (kIsDouble<T>) {
-    constexpr std::uint32_t kStack = 64;
-    if (p.max_stack <= kStack) {
-      double stack[kStack + kHeadroom];
-      run_steps<T, kPerturbed>(p, values, stack + kHeadroom, ctx, pert);
+    constexpr std::uint32_t kStack = 64 + kSpill;
+    if (slots <= kStack) {
+      double stack[kStack];
+      run_steps<T, kPerturbed>(p, values, stack, ctx, pert);
     } else {
-      std::vector<double> stack(p.max_stack + kHeadroom);
-      run_steps<T, kPerturbed>(p, values, stack.data() + kHeadroom, ctx, pert);
+      std::vector<double> stack(slots);
+      run_steps<T, kPerturbed>(p, values, stack.data(), ctx, pert);
     }
   } else {
-    std::vector<T> stack(std::max<std::uint32_t>(p.max_stack, 1) + kHeadroom,
-                         constant<T>(0.0, ctx));
-    run_steps<T, kPerturbed>(p, values, stack.data() + kHeadroom, ctx, pert);
+    std::vector<T> stack(slots, constant<T>(0.0, ctx));
+    run_steps<T, kPerturbed>(p, values, stack.data(), ctx, pert);
   }
 }
 

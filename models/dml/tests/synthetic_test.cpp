@@ -164,5 +164,25 @@ TEST(Synthetic, MathMlOperators) {
   EXPECT_EQ(d("r", 0), 0.0);
 }
 
+// An expression deeper than the evaluator's fixed stack, its deepest op n-ary (which spills the
+// topmost value): the value stack comes from the heap and must hold it all. y = x + (x + (...
+// (x + x + x))) with `depth` nested plus elements counts depth + 2 x.
+TEST(Synthetic, DeepExpressionBeyondTheFixedStack) {
+  for (const int depth : {3, 62, 63, 64, 65, 80}) {
+    std::string math = "<apply><plus/><ci>a</ci><ci>a</ci><ci>a</ci></apply>";
+    for (int k = 1; k < depth; ++k) math = "<apply><plus/><ci>a</ci>" + math + "</apply>";
+    const Model m = Model::load(
+        write_temp("deep_" + std::to_string(depth) + ".dml", dave(input("a") + calc("y", math))));
+    std::vector<double> v = m.initial_values<double>();
+    v[m.index("a")] = 0.5;
+    m.evaluate(v);
+    EXPECT_EQ(v[m.index("y")], 0.5 * (depth + 2)) << depth;
+    std::vector<AD> w = m.initial_values<AD>();
+    w[m.index("a")] = AD(0.5, 1, 0);
+    m.evaluate(w);
+    EXPECT_EQ(w[m.index("y")].derivatives()(0), depth + 2.0) << depth;
+  }
+}
+
 }  // namespace
 }  // namespace gnomon::dml
