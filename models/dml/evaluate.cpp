@@ -57,7 +57,12 @@ T power(const T& a, const T& b) {
 
 template <class T>
 T lookup(const Program& p, const detail::Table& table, const double* data,
-         const std::vector<T>& values) {
+         const std::vector<T>& values, detail::BracketCache* cache) {
+  if constexpr (kIsDouble<T>) {
+    if (table.kind == detail::TableKind::kLinear) {
+      return detail::interpolate_linear_value(p, table, data, values.data(), cache);
+    }
+  }
   double x[32];
   const detail::Axis* axes = p.axes.data() + table.axis_begin;
   for (std::uint32_t k = 0; k < table.axis_count; ++k) x[k] = value_of(values[axes[k].var]);
@@ -67,10 +72,10 @@ T lookup(const Program& p, const detail::Table& table, const double* data,
       x[k] = std::clamp(x[k], axes[k].lo, axes[k].hi);
   }
   if constexpr (kIsDouble<T>) {
-    return detail::interpolate(p, table, data, x, nullptr);
+    return detail::interpolate(p, table, data, x, nullptr, cache);
   } else {
     double grad[32];
-    const double v = detail::interpolate(p, table, data, x, grad);
+    const double v = detail::interpolate(p, table, data, x, grad, cache);
     T out(v, T::DerType::Zero(values.front().derivatives().size()));
     for (std::uint32_t k = 0; k < table.axis_count; ++k) {
       const double xk = value_of(values[axes[k].var]);
@@ -83,254 +88,350 @@ T lookup(const Program& p, const detail::Table& table, const double* data,
   }
 }
 
+// Memory slots run_ops needs beyond the program's max_stack: it keeps the topmost value in a
+// local, so memory holds the others plus the placeholder the first push stores, and an n-ary
+// op spills the topmost value back before combining its operands.
+constexpr std::uint32_t kSpill = 1;
+
+// x = x op y for the binary ops that also come fused with their second operand, so fused and
+// unfused code do the same arithmetic.
 template <class T>
-void run_ops(const Program& p, const Step& st, const std::vector<T>& values, T* s,
-             const Ctx<T>& ctx, T& out) {
+void multiply(T& x, const T& y) {
+  if constexpr (kIsDouble<T>) {
+    x *= y;
+  } else {
+    const double u = value_of(x), w = value_of(y);
+    x = detail::ScalarOps<T>::chain2(x, y, u * w, w, u);
+  }
+}
+
+template <class T>
+void divide(T& x, const T& y) {
+  const double xv = value_of(x), yv = value_of(y);
+  if constexpr (kIsDouble<T>) {
+    x = xv / yv;
+  } else {
+    const double f = xv / yv;
+    x = detail::ScalarOps<T>::chain2(x, y, f, 1.0 / yv, -f / yv);
+  }
+}
+
+// One flat switch, each op moving the stack pointer itself: the interpreter's dispatch is most
+// of an expression's cost, so no op pays for another's operand counting. The topmost value
+// lives in `tos`, out of memory: most ops read and replace it, and a value that goes through
+// memory on every op waits on a store and a load each time.
+template <class T>
+void run_ops(const Program& p, const Step& st, const T* values, T* s, const Ctx<T>& ctx, T& out) {
   const detail::Op* ops = p.ops.data();
-  std::uint32_t top = 0;  // number of values on the stack
+  T tos = constant<T>(0.0, ctx);  // the topmost value
+  T* sp = s;                      // one past the values below it
   for (std::uint32_t pc = st.begin; pc < st.end; ++pc) {
     const detail::Op& op = ops[pc];
-    T* a = s + (top ? top - 1 : 0);  // the topmost operand, for unary ops
     switch (op.code) {
       case OpCode::kConst:
-        s[top++] = constant<T>(op.value, ctx);
+        *sp++ = tos;
+        tos = constant<T>(op.value, ctx);
         break;
       case OpCode::kVar:
-        s[top++] = values[op.arg];
+        *sp++ = tos;
+        tos = values[op.arg];
         break;
       case OpCode::kNeg:
-        *a = -*a;
+        tos = -tos;
         break;
       case OpCode::kAbs:
-        if (value_of(*a) < 0.0) *a = -*a;
+        if (value_of(tos) < 0.0) tos = -tos;
         break;
       case OpCode::kSqrt: {
-        const double f = std::sqrt(value_of(*a));
-        *a = unary(*a, f, [&] { return 0.5 / f; });
+        const double f = std::sqrt(value_of(tos));
+        tos = unary(tos, f, [&] { return 0.5 / f; });
         break;
       }
       case OpCode::kExp: {
-        const double f = std::exp(value_of(*a));
-        *a = unary(*a, f, [&] { return f; });
+        const double f = std::exp(value_of(tos));
+        tos = unary(tos, f, [&] { return f; });
         break;
       }
       case OpCode::kLn: {
-        const double v = value_of(*a);
-        *a = unary(*a, std::log(v), [&] { return 1.0 / v; });
+        const double v = value_of(tos);
+        tos = unary(tos, std::log(v), [&] { return 1.0 / v; });
         break;
       }
       case OpCode::kLog10: {
-        const double v = value_of(*a);
-        *a = unary(*a, std::log10(v), [&] { return 1.0 / (v * std::numbers::ln10); });
+        const double v = value_of(tos);
+        tos = unary(tos, std::log10(v), [&] { return 1.0 / (v * std::numbers::ln10); });
         break;
       }
       case OpCode::kFloor:
-        *a = constant<T>(std::floor(value_of(*a)), ctx);
+        tos = constant<T>(std::floor(value_of(tos)), ctx);
         break;
       case OpCode::kCeil:
-        *a = constant<T>(std::ceil(value_of(*a)), ctx);
+        tos = constant<T>(std::ceil(value_of(tos)), ctx);
         break;
       case OpCode::kSin: {
-        const double v = value_of(*a);
-        *a = unary(*a, std::sin(v), [&] { return std::cos(v); });
+        const double v = value_of(tos);
+        tos = unary(tos, std::sin(v), [&] { return std::cos(v); });
         break;
       }
       case OpCode::kCos: {
-        const double v = value_of(*a);
-        *a = unary(*a, std::cos(v), [&] { return -std::sin(v); });
+        const double v = value_of(tos);
+        tos = unary(tos, std::cos(v), [&] { return -std::sin(v); });
         break;
       }
       case OpCode::kTan: {
-        const double f = std::tan(value_of(*a));
-        *a = unary(*a, f, [&] { return 1.0 + f * f; });
+        const double f = std::tan(value_of(tos));
+        tos = unary(tos, f, [&] { return 1.0 + f * f; });
         break;
       }
       case OpCode::kAsin: {
-        const double v = value_of(*a);
-        *a = unary(*a, std::asin(v), [&] { return 1.0 / std::sqrt(1.0 - v * v); });
+        const double v = value_of(tos);
+        tos = unary(tos, std::asin(v), [&] { return 1.0 / std::sqrt(1.0 - v * v); });
         break;
       }
       case OpCode::kAcos: {
-        const double v = value_of(*a);
-        *a = unary(*a, std::acos(v), [&] { return -1.0 / std::sqrt(1.0 - v * v); });
+        const double v = value_of(tos);
+        tos = unary(tos, std::acos(v), [&] { return -1.0 / std::sqrt(1.0 - v * v); });
         break;
       }
       case OpCode::kAtan: {
-        const double v = value_of(*a);
-        *a = unary(*a, std::atan(v), [&] { return 1.0 / (1.0 + v * v); });
+        const double v = value_of(tos);
+        tos = unary(tos, std::atan(v), [&] { return 1.0 / (1.0 + v * v); });
         break;
       }
       case OpCode::kSec: {
-        const double v = value_of(*a), c = std::cos(v);
-        *a = unary(*a, 1.0 / c, [&] { return std::sin(v) / (c * c); });
+        const double v = value_of(tos), c = std::cos(v);
+        tos = unary(tos, 1.0 / c, [&] { return std::sin(v) / (c * c); });
         break;
       }
       case OpCode::kCsc: {
-        const double v = value_of(*a), sn = std::sin(v);
-        *a = unary(*a, 1.0 / sn, [&] { return -std::cos(v) / (sn * sn); });
+        const double v = value_of(tos), sn = std::sin(v);
+        tos = unary(tos, 1.0 / sn, [&] { return -std::cos(v) / (sn * sn); });
         break;
       }
       case OpCode::kCot: {
-        const double v = value_of(*a), sn = std::sin(v);
-        *a = unary(*a, std::cos(v) / sn, [&] { return -1.0 / (sn * sn); });
+        const double v = value_of(tos), sn = std::sin(v);
+        tos = unary(tos, std::cos(v) / sn, [&] { return -1.0 / (sn * sn); });
         break;
       }
       case OpCode::kAsec: {
-        const double v = value_of(*a);
-        *a = unary(*a, std::acos(1.0 / v),
-                   [&] { return 1.0 / (std::abs(v) * std::sqrt(v * v - 1.0)); });
+        const double v = value_of(tos);
+        tos = unary(tos, std::acos(1.0 / v),
+                    [&] { return 1.0 / (std::abs(v) * std::sqrt(v * v - 1.0)); });
         break;
       }
       case OpCode::kAcsc: {
-        const double v = value_of(*a);
-        *a = unary(*a, std::asin(1.0 / v),
-                   [&] { return -1.0 / (std::abs(v) * std::sqrt(v * v - 1.0)); });
+        const double v = value_of(tos);
+        tos = unary(tos, std::asin(1.0 / v),
+                    [&] { return -1.0 / (std::abs(v) * std::sqrt(v * v - 1.0)); });
         break;
       }
       case OpCode::kAcot: {
         // The principal value in (-pi/2, pi/2], as atan(1/x); arccot(0) = pi/2.
-        const double v = value_of(*a);
+        const double v = value_of(tos);
         const double f = v == 0.0 ? std::numbers::pi / 2.0 : std::atan(1.0 / v);
-        *a = unary(*a, f, [&] { return -1.0 / (1.0 + v * v); });
+        tos = unary(tos, f, [&] { return -1.0 / (1.0 + v * v); });
         break;
       }
       case OpCode::kNot:
-        *a = constant<T>(value_of(*a) == 0.0 ? 1.0 : 0.0, ctx);
+        tos = constant<T>(value_of(tos) == 0.0 ? 1.0 : 0.0, ctx);
         break;
-      default: {
-        // Binary and n-ary operations: operands s[top - n .. top).
-        const std::uint32_t n = op.code >= OpCode::kAdd && op.code <= OpCode::kOr ? op.arg : 2;
-        if (op.code == OpCode::kJumpIfFalse) {
-          --top;
-          if (value_of(s[top]) == 0.0) pc = op.arg - 1;
-          continue;
+      case OpCode::kSub:
+        sp[-1] -= tos;
+        tos = *--sp;
+        break;
+      case OpCode::kDiv:
+        divide(sp[-1], tos);
+        tos = *--sp;
+        break;
+      case OpCode::kPow:
+        sp[-1] = power(sp[-1], tos);
+        tos = *--sp;
+        break;
+      case OpCode::kRoot: {
+        // x^(1/n); an odd integer degree takes the real root of a negative x.
+        const double xv = value_of(sp[-1]), yv = value_of(tos);
+        const bool odd = std::fmod(yv, 2.0) == 1.0;
+        const double f = !(yv > 0.0)         ? std::numeric_limits<double>::quiet_NaN()
+                         : (xv < 0.0 && odd) ? -std::pow(-xv, 1.0 / yv)
+                                             : std::pow(xv, 1.0 / yv);
+        if constexpr (kIsDouble<T>) {
+          sp[-1] = f;
+        } else {
+          const double fx = xv == 0.0 ? 0.0 : f / (yv * xv);
+          const bool n_varies = !tos.derivatives().isZero(0.0);
+          const double fn = n_varies && xv > 0.0 ? -f * std::log(xv) / (yv * yv) : 0.0;
+          sp[-1] = detail::ScalarOps<T>::chain2(sp[-1], tos, f, fx, fn);
         }
-        if (op.code == OpCode::kJump) {
-          pc = op.arg - 1;
-          continue;
-        }
-        T* x = s + top - n;
-        const double xv = value_of(x[0]);
-        const double yv = n > 1 ? value_of(x[1]) : 0.0;
-        switch (op.code) {
-          case OpCode::kSub:
-            x[0] -= x[1];
-            break;
-          case OpCode::kDiv:
-            if constexpr (kIsDouble<T>) {
-              x[0] = xv / yv;
-            } else {
-              const double f = xv / yv;
-              x[0] = detail::ScalarOps<T>::chain2(x[0], x[1], f, 1.0 / yv, -f / yv);
-            }
-            break;
-          case OpCode::kPow:
-            x[0] = power(x[0], x[1]);
-            break;
-          case OpCode::kRoot: {
-            // x^(1/n); an odd integer degree takes the real root of a negative x.
-            const bool odd = std::fmod(yv, 2.0) == 1.0;
-            const double f = !(yv > 0.0)         ? std::numeric_limits<double>::quiet_NaN()
-                             : (xv < 0.0 && odd) ? -std::pow(-xv, 1.0 / yv)
-                                                 : std::pow(xv, 1.0 / yv);
-            if constexpr (kIsDouble<T>) {
-              x[0] = f;
-            } else {
-              const double fx = xv == 0.0 ? 0.0 : f / (yv * xv);
-              const bool n_varies = !x[1].derivatives().isZero(0.0);
-              const double fn = n_varies && xv > 0.0 ? -f * std::log(xv) / (yv * yv) : 0.0;
-              x[0] = detail::ScalarOps<T>::chain2(x[0], x[1], f, fx, fn);
-            }
-            break;
-          }
-          case OpCode::kRem:
-            // MathML rem with C's sign convention: a - b trunc(a/b), the sign of a.
-            if constexpr (kIsDouble<T>) {
-              x[0] = std::fmod(xv, yv);
-            } else {
-              x[0] = detail::ScalarOps<T>::chain2(x[0], x[1], std::fmod(xv, yv), 1.0,
-                                                  -std::trunc(xv / yv));
-            }
-            break;
-          case OpCode::kQuotient:
-            x[0] = constant<T>(std::trunc(xv / yv), ctx);
-            break;
-          case OpCode::kAtan2:
-            if constexpr (kIsDouble<T>) {
-              x[0] = std::atan2(xv, yv);
-            } else {
-              const double r2 = xv * xv + yv * yv;
-              x[0] =
-                  detail::ScalarOps<T>::chain2(x[0], x[1], std::atan2(xv, yv), yv / r2, -xv / r2);
-            }
-            break;
-          case OpCode::kLt:
-            x[0] = constant<T>(xv < yv, ctx);
-            break;
-          case OpCode::kLe:
-            x[0] = constant<T>(xv <= yv, ctx);
-            break;
-          case OpCode::kGt:
-            x[0] = constant<T>(xv > yv, ctx);
-            break;
-          case OpCode::kGe:
-            x[0] = constant<T>(xv >= yv, ctx);
-            break;
-          case OpCode::kEq:
-            x[0] = constant<T>(xv == yv, ctx);
-            break;
-          case OpCode::kNe:
-            x[0] = constant<T>(xv != yv, ctx);
-            break;
-          case OpCode::kAdd:
-            for (std::uint32_t i = 1; i < n; ++i) x[0] += x[i];
-            break;
-          case OpCode::kMul:
-            for (std::uint32_t i = 1; i < n; ++i) {
-              if constexpr (kIsDouble<T>) {
-                x[0] *= x[i];
-              } else {
-                const double u = value_of(x[0]), w = value_of(x[i]);
-                x[0] = detail::ScalarOps<T>::chain2(x[0], x[i], u * w, w, u);
-              }
-            }
-            break;
-          case OpCode::kMin:
-          case OpCode::kMax: {
-            std::uint32_t best = 0;
-            for (std::uint32_t i = 1; i < n; ++i) {
-              const double v = value_of(x[i]), b = value_of(x[best]);
-              if (op.code == OpCode::kMin ? v < b : v > b) best = i;
-            }
-            if (best != 0) x[0] = x[best];
-            break;
-          }
-          case OpCode::kAnd: {
-            bool all = true;
-            for (std::uint32_t i = 0; i < n; ++i) all = all && value_of(x[i]) != 0.0;
-            x[0] = constant<T>(all, ctx);
-            break;
-          }
-          case OpCode::kXor: {
-            bool odd = false;
-            for (std::uint32_t i = 0; i < n; ++i) odd = odd != (value_of(x[i]) != 0.0);
-            x[0] = constant<T>(odd, ctx);
-            break;
-          }
-          case OpCode::kOr: {
-            bool any = false;
-            for (std::uint32_t i = 0; i < n; ++i) any = any || value_of(x[i]) != 0.0;
-            x[0] = constant<T>(any, ctx);
-            break;
-          }
-          default:
-            break;
-        }
-        top -= n - 1;
+        tos = *--sp;
+        break;
       }
+      case OpCode::kRem: {
+        // MathML rem with C's sign convention: a - b trunc(a/b), the sign of a.
+        const double xv = value_of(sp[-1]), yv = value_of(tos);
+        if constexpr (kIsDouble<T>) {
+          sp[-1] = std::fmod(xv, yv);
+        } else {
+          sp[-1] = detail::ScalarOps<T>::chain2(sp[-1], tos, std::fmod(xv, yv), 1.0,
+                                                -std::trunc(xv / yv));
+        }
+        tos = *--sp;
+        break;
+      }
+      case OpCode::kQuotient:
+        sp[-1] = constant<T>(std::trunc(value_of(sp[-1]) / value_of(tos)), ctx);
+        tos = *--sp;
+        break;
+      case OpCode::kAtan2: {
+        const double xv = value_of(sp[-1]), yv = value_of(tos);
+        if constexpr (kIsDouble<T>) {
+          sp[-1] = std::atan2(xv, yv);
+        } else {
+          const double r2 = xv * xv + yv * yv;
+          sp[-1] = detail::ScalarOps<T>::chain2(sp[-1], tos, std::atan2(xv, yv), yv / r2, -xv / r2);
+        }
+        tos = *--sp;
+        break;
+      }
+      case OpCode::kLt:
+        sp[-1] = constant<T>(value_of(sp[-1]) < value_of(tos), ctx);
+        tos = *--sp;
+        break;
+      case OpCode::kLe:
+        sp[-1] = constant<T>(value_of(sp[-1]) <= value_of(tos), ctx);
+        tos = *--sp;
+        break;
+      case OpCode::kGt:
+        sp[-1] = constant<T>(value_of(sp[-1]) > value_of(tos), ctx);
+        tos = *--sp;
+        break;
+      case OpCode::kGe:
+        sp[-1] = constant<T>(value_of(sp[-1]) >= value_of(tos), ctx);
+        tos = *--sp;
+        break;
+      case OpCode::kEq:
+        sp[-1] = constant<T>(value_of(sp[-1]) == value_of(tos), ctx);
+        tos = *--sp;
+        break;
+      case OpCode::kNe:
+        sp[-1] = constant<T>(value_of(sp[-1]) != value_of(tos), ctx);
+        tos = *--sp;
+        break;
+      case OpCode::kAdd: {
+        *sp++ = tos;
+        T* y = sp - op.arg;
+        for (T* i = y + 1; i < sp; ++i) y[0] += *i;
+        tos = y[0];
+        sp = y;
+        break;
+      }
+      case OpCode::kMul: {
+        *sp++ = tos;
+        T* y = sp - op.arg;
+        for (T* i = y + 1; i < sp; ++i) multiply(y[0], *i);
+        tos = y[0];
+        sp = y;
+        break;
+      }
+      case OpCode::kMin:
+      case OpCode::kMax: {
+        *sp++ = tos;
+        T* y = sp - op.arg;
+        std::uint32_t best = 0;
+        for (std::uint32_t i = 1; i < op.arg; ++i) {
+          const double v = value_of(y[i]), b = value_of(y[best]);
+          if (op.code == OpCode::kMin ? v < b : v > b) best = i;
+        }
+        if (best != 0) y[0] = y[best];
+        tos = y[0];
+        sp = y;
+        break;
+      }
+      case OpCode::kAnd: {
+        *sp++ = tos;
+        T* y = sp - op.arg;
+        bool all = true;
+        for (std::uint32_t i = 0; i < op.arg; ++i) all = all && value_of(y[i]) != 0.0;
+        y[0] = constant<T>(all, ctx);
+        tos = y[0];
+        sp = y;
+        break;
+      }
+      case OpCode::kXor: {
+        *sp++ = tos;
+        T* y = sp - op.arg;
+        bool odd = false;
+        for (std::uint32_t i = 0; i < op.arg; ++i) odd = odd != (value_of(y[i]) != 0.0);
+        y[0] = constant<T>(odd, ctx);
+        tos = y[0];
+        sp = y;
+        break;
+      }
+      case OpCode::kOr: {
+        *sp++ = tos;
+        T* y = sp - op.arg;
+        bool any = false;
+        for (std::uint32_t i = 0; i < op.arg; ++i) any = any || value_of(y[i]) != 0.0;
+        y[0] = constant<T>(any, ctx);
+        tos = y[0];
+        sp = y;
+        break;
+      }
+      case OpCode::kJumpIfFalse: {
+        const bool skip = value_of(tos) == 0.0;
+        tos = *--sp;
+        if (skip) pc = op.arg - 1;
+        break;
+      }
+      case OpCode::kJump:
+        pc = op.arg - 1;
+        break;
+      case OpCode::kAddV:
+        tos += values[op.arg];
+        break;
+      case OpCode::kSubV:
+        tos -= values[op.arg];
+        break;
+      case OpCode::kMulV:
+        multiply(tos, values[op.arg]);
+        break;
+      case OpCode::kDivV:
+        divide(tos, values[op.arg]);
+        break;
+      case OpCode::kGtV:
+        tos = constant<T>(value_of(tos) > value_of(values[op.arg]), ctx);
+        break;
+      case OpCode::kLtV:
+        tos = constant<T>(value_of(tos) < value_of(values[op.arg]), ctx);
+        break;
+      case OpCode::kAddK:
+        tos += constant<T>(op.value, ctx);
+        break;
+      case OpCode::kSubK:
+        tos -= constant<T>(op.value, ctx);
+        break;
+      case OpCode::kMulK:
+        multiply(tos, constant<T>(op.value, ctx));
+        break;
+      case OpCode::kDivK:
+        divide(tos, constant<T>(op.value, ctx));
+        break;
+      case OpCode::kPowK:
+        tos = power(tos, constant<T>(op.value, ctx));
+        break;
+      case OpCode::kSquare: {
+        const double v = value_of(tos);
+        tos = unary(tos, v * v, [&] { return 2.0 * v; });
+        break;
+      }
+      case OpCode::kGtK:
+        tos = constant<T>(value_of(tos) > op.value, ctx);
+        break;
+      case OpCode::kLtK:
+        tos = constant<T>(value_of(tos) < op.value, ctx);
+        break;
     }
   }
-  out = s[0];
+  out = tos;
 }
 
 template <class T>
@@ -374,12 +475,14 @@ template <class T, bool kPerturbed>
 void run_steps(const Program& p, std::vector<T>& values, T* stack, const Ctx<T>& ctx,
                const Perturbed& pert) {
   const double* data = kPerturbed ? pert.data : p.data.data();
+  detail::BracketCache cache;  // its slots stay unwritten until used
+  std::fill(cache.have, cache.have + p.bracket_slots, false);
   for (const Step& st : p.steps) {
     T& out = values[st.target];
     if (st.kind == StepKind::kExpression) {
-      run_ops(p, st, values, stack, ctx, out);
+      run_ops(p, st, values.data(), stack, ctx, out);
     } else if (st.kind == StepKind::kTable) {
-      out = lookup(p, p.tables[st.begin], data, values);
+      out = lookup(p, p.tables[st.begin], data, values, &cache);
     }
     if constexpr (kPerturbed) {
       const std::uint32_t k = (*pert.var_parameter)[st.target];
@@ -421,17 +524,18 @@ void evaluate_impl(const Model::Impl& m, std::vector<T>& values, const Perturbed
       perturb(values[var], param, pert.samples[k], ctx);
     }
   }
+  const std::uint32_t slots = p.max_stack + kSpill;
   if constexpr (kIsDouble<T>) {
-    constexpr std::uint32_t kStack = 64;
-    if (p.max_stack <= kStack) {
+    constexpr std::uint32_t kStack = 64 + kSpill;
+    if (slots <= kStack) {
       double stack[kStack];
       run_steps<T, kPerturbed>(p, values, stack, ctx, pert);
     } else {
-      std::vector<double> stack(p.max_stack);
+      std::vector<double> stack(slots);
       run_steps<T, kPerturbed>(p, values, stack.data(), ctx, pert);
     }
   } else {
-    std::vector<T> stack(std::max<std::uint32_t>(p.max_stack, 1), constant<T>(0.0, ctx));
+    std::vector<T> stack(slots, constant<T>(0.0, ctx));
     run_steps<T, kPerturbed>(p, values, stack.data(), ctx, pert);
   }
 }

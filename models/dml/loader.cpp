@@ -2,6 +2,7 @@
 // check data, then compiles calculations and orders every step by dependency.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <functional>
 #include <limits>
@@ -106,6 +107,7 @@ class Loader {
     for (const xmlNode* f : functions) read_function(f);
     compile_calculations();
     order_steps();
+    assign_bracket_slots(m_.program);
     m_.eval_rank.assign(m_.variables.size(), 0);
     for (std::size_t k = 0; k < m_.program.steps.size(); ++k) {
       if (m_.program.steps[k].kind != StepKind::kLimit) {
@@ -372,8 +374,11 @@ class Loader {
       const std::string_view name = local_name(c);
       if (name == "description") {
         v.description = trimmed(own_text(c));
-      } else if (name == "isInput") {
+      } else if (name == "isInput" || name == "isControl" || name == "isDisturbance") {
+        // The DTD allows one of the three; each marks a signal the caller feeds.
         v.declared_input = true;
+        v.is_control = v.is_control || name == "isControl";
+        v.is_disturbance = v.is_disturbance || name == "isDisturbance";
       } else if (name == "isOutput") {
         v.is_output = true;
       } else if (name == "isStdAIAA") {
@@ -562,6 +567,8 @@ class Loader {
     std::optional<std::uint32_t> output;
     Grid* grid = nullptr;
     Scattered* scattered = nullptr;
+    std::vector<const xmlNode*> simple_inputs;
+    const xmlNode* simple_output = nullptr;
     for (const xmlNode* c = first_element(node); c; c = next_element(c)) {
       const std::string_view name = local_name(c);
       if (name == "independentVarRef") {
@@ -572,12 +579,7 @@ class Loader {
               false,
               c,
               Interp::kLinear};
-        const std::string ex = trimmed(attribute(c, "extrapolate").value_or("neither"));
-        if (ex == "min" || ex == "both") r.extrapolate_lo = true;
-        if (ex == "max" || ex == "both") r.extrapolate_hi = true;
-        if (ex != "neither" && ex != "min" && ex != "max" && ex != "both") {
-          report_.fail(c, "extrapolate must be neither, min, max or both, not '" + ex + "'");
-        }
+        extrapolation(c, r.extrapolate_lo, r.extrapolate_hi);
         r.interp = interpolation(c);
         inputs.push_back(r);
       } else if (name == "dependentVarRef") {
@@ -607,11 +609,40 @@ class Loader {
                               " needs a griddedTableDef, griddedTable, griddedTableRef, "
                               "ungriddedTableDef, ungriddedTable or ungriddedTableRef");
         }
-      } else if (name == "independentVarPts" || name == "dependentVarPts") {
-        report_.fail(c, "simple functions (" + std::string(name) + ") are not supported");
+      } else if (name == "independentVarPts") {
+        simple_inputs.push_back(c);
+      } else if (name == "dependentVarPts") {
+        if (simple_output) report_.fail(c, user + " has two dependentVarPts");
+        simple_output = c;
       } else if (name != "description" && name != "provenance" && name != "provenanceRef") {
         report_.fail(c, "unsupported element <" + std::string(name) + "> in " + user);
       }
+    }
+    if (!simple_inputs.empty() || simple_output) {
+      // A simple function (DAVE-ML 2.0 reference, function, independentVarPts,
+      // dependentVarPts): its own breakpoints and values, compiled as an inline gridded table.
+      if (!inputs.empty() || output || grid || scattered) {
+        report_.fail(node, user +
+                               " mixes independentVarPts/dependentVarPts with "
+                               "independentVarRef/dependentVarRef/functionDefn");
+      }
+      if (simple_inputs.empty()) report_.fail(simple_output, user + " has no independentVarPts");
+      if (!simple_output) report_.fail(node, user + " has no dependentVarPts");
+      grid = &simple_grid(fname, user, simple_inputs, simple_output);
+      for (const xmlNode* c : simple_inputs) {
+        Ref r{variable(report_.required_attribute(c, "varID"), c, user),
+              std::nullopt,
+              std::nullopt,
+              false,
+              false,
+              c,
+              interpolation(c)};
+        extrapolation(c, r.extrapolate_lo, r.extrapolate_hi);
+        check_units(c, r.var, user);
+        inputs.push_back(r);
+      }
+      output = variable(report_.required_attribute(simple_output, "varID"), simple_output, user);
+      check_units(simple_output, *output, user);
     }
     if (!output) report_.fail(node, user + " has no dependentVarRef");
     if (!grid && !scattered) report_.fail(node, user + " has no functionDefn");
@@ -661,7 +692,7 @@ class Loader {
       Axis& a = axes[k];
       a.var = inputs[k].var;
       a.bp_count = static_cast<std::uint32_t>(bp.values.size());
-      a.bp_begin = bp_offset(grid->bp_ids[k], bp);
+      a.bp_begin = bp_offset(bp);
       a.stride = stride;
       stride *= a.bp_count;
       const double inf = std::numeric_limits<double>::infinity();
@@ -718,6 +749,73 @@ class Loader {
     m_.tables.push_back(std::move(info));
   }
 
+  // A simple function's points as breakpoint sets (keyed by ids no XML ID can take) and an
+  // anonymous grid whose dataTable is dependentVarPts, the last independentVarPts varying
+  // fastest as in a dataTable.
+  Grid& simple_grid(const std::string& fname, const std::string& user,
+                    const std::vector<const xmlNode*>& ivs, const xmlNode* dv) {
+    if (ivs.size() > kMaxAxes) report_.fail(ivs[kMaxAxes], "more than 32 table dimensions");
+    Grid g;
+    g.id = fname;
+    g.node = dv;  // messages about the values point at dependentVarPts
+    std::size_t expected = 1;
+    std::string shape;
+    for (std::size_t k = 0; k < ivs.size(); ++k) {
+      Breakpoints bp{report_.number_list(ivs[k]), line_of(ivs[k])};
+      const std::string iv = trimmed(attribute(ivs[k], "varID").value_or(""));
+      if (bp.values.empty()) {
+        report_.fail(ivs[k], user + ": independentVarPts of '" + iv + "' has no values");
+      }
+      for (std::size_t i = 1; i < bp.values.size(); ++i) {
+        if (!(bp.values[i] > bp.values[i - 1])) {
+          char buf[96];
+          std::snprintf(buf, sizeof buf, " (%.17g after %.17g, point %zu)", bp.values[i],
+                        bp.values[i - 1], i + 1);
+          report_.fail(ivs[k],
+                       user + ": independentVarPts of '" + iv + "' must increase strictly" + buf);
+        }
+      }
+      const std::size_t n = bp.values.size();
+      expected = expected > kMaxTablePoints / n ? kMaxTablePoints + 1 : expected * n;
+      shape += (shape.empty() ? "" : " x ") + std::to_string(n);
+      const std::string id = " simple " + std::to_string(simple_count_) + " " + std::to_string(k);
+      breakpoints_.emplace(id, std::move(bp));
+      g.bp_ids.push_back(id);
+    }
+    ++simple_count_;
+    g.data = report_.number_list(dv);
+    if (g.data.size() != expected) {
+      report_.fail(dv,
+                   user + ": dependentVarPts has " + std::to_string(g.data.size()) +
+                       " values but its independentVarPts need " +
+                       (expected > kMaxTablePoints ? "more than " + std::to_string(kMaxTablePoints)
+                                                   : std::to_string(expected)) +
+                       " (" + shape + ")");
+    }
+    anonymous_.push_back(std::move(g));
+    return anonymous_.back();
+  }
+
+  // independentVarPts/dependentVarPts may state units; they must be the variable's.
+  void check_units(const xmlNode* pts, std::uint32_t var, const std::string& user) {
+    const auto units = attribute(pts, "units");
+    if (!units) return;
+    const std::string u = trimmed(*units);
+    if (u != m_.variables[var].units) {
+      report_.fail(pts, user + ": units '" + u + "' differ from '" + m_.variables[var].var_id +
+                            "' units '" + m_.variables[var].units + "'");
+    }
+  }
+
+  void extrapolation(const xmlNode* ref, bool& lo, bool& hi) {
+    const std::string ex = trimmed(attribute(ref, "extrapolate").value_or("neither"));
+    if (ex != "neither" && ex != "min" && ex != "max" && ex != "both") {
+      report_.fail(ref, "extrapolate must be neither, min, max or both, not '" + ex + "'");
+    }
+    lo = ex == "min" || ex == "both";
+    hi = ex == "max" || ex == "both";
+  }
+
   Interp interpolation(const xmlNode* ref) {
     const std::string v = trimmed(attribute(ref, "interpolate").value_or("linear"));
     if (v == "linear") return Interp::kLinear;
@@ -732,12 +830,14 @@ class Loader {
                      v + "'");
   }
 
-  std::uint32_t bp_offset(const std::string& id, const Breakpoints& bp) {
-    const auto it = bp_offsets_.find(id);
+  // Identical breakpoint sets (two breakpointDefs, or simple functions over the same points)
+  // are stored once, so their tables can share brackets at evaluation.
+  std::uint32_t bp_offset(const Breakpoints& bp) {
+    const auto it = bp_offsets_.find(bp.values);
     if (it != bp_offsets_.end()) return it->second;
     const auto offset = static_cast<std::uint32_t>(m_.program.breakpoints.size());
     m_.program.breakpoints.insert(m_.program.breakpoints.end(), bp.values.begin(), bp.values.end());
-    bp_offsets_.emplace(id, offset);
+    bp_offsets_.emplace(bp.values, offset);
     return offset;
   }
 
@@ -759,14 +859,18 @@ class Loader {
         return v;
       };
       s.depth = compile_math(calc_nodes_[i], report_, resolve, m_.program.ops);
+      fuse_operands(m_.program.ops, s.step_begin);
       s.step_end = static_cast<std::uint32_t>(m_.program.ops.size());
       m_.program.max_stack = std::max(m_.program.max_stack, s.depth);
     }
     for (std::size_t i = 0; i < m_.variables.size(); ++i) {
       m_.variables[i].is_input = sources_[i].kind == Source::kNone;
-      if (m_.variables[i].declared_input && !m_.variables[i].is_input) {
-        report_.fail(m_.variables[i].line,
-                     "variable '" + m_.variables[i].var_id + "' is marked isInput but is computed");
+      const VariableInfo& v = m_.variables[i];
+      if (v.declared_input && !v.is_input) {
+        const char* flag = v.is_control       ? "isControl"
+                           : v.is_disturbance ? "isDisturbance"
+                                              : "isInput";
+        report_.fail(v.line, "variable '" + v.var_id + "' is marked " + flag + " but is computed");
       }
     }
   }
@@ -824,12 +928,15 @@ class Loader {
   }
 
   // checkInputs name variables by their name attribute; accept a varID too.
+  // DAVE-ML 1.x files name internal values by <signalID>, the varID under its older name.
   std::uint32_t signal_variable(const xmlNode* signal) {
-    if (const xmlNode* id = find_child(signal, "varID")) {
-      return variable(trimmed(own_text(id)), id, "check signal");
-    }
+    const xmlNode* id = find_child(signal, "varID");
+    if (!id) id = find_child(signal, "signalID");
+    if (id) return variable(trimmed(own_text(id)), id, "check signal");
     const xmlNode* name = find_child(signal, "signalName");
-    if (!name) report_.fail(signal, "check signal has neither <signalName> nor <varID>");
+    if (!name) {
+      report_.fail(signal, "check signal has none of <signalName>, <varID> or <signalID>");
+    }
     const std::string text = trimmed(own_text(name));
     for (std::size_t i = 0; i < m_.variables.size(); ++i) {
       if (m_.variables[i].name == text) return static_cast<std::uint32_t>(i);
@@ -912,7 +1019,7 @@ class Loader {
   std::vector<const xmlNode*> calc_nodes_;
   std::vector<Source> sources_;
   std::map<std::string, Breakpoints> breakpoints_;
-  std::map<std::string, std::uint32_t> bp_offsets_;
+  std::map<std::vector<double>, std::uint32_t> bp_offsets_;
   std::map<std::string, Grid> grids_;
   std::deque<Grid> anonymous_;  // stable addresses
   std::map<std::string, Scattered> scattered_;
@@ -926,6 +1033,7 @@ class Loader {
   };
   std::vector<PendingRef> provenance_refs_;
   std::deque<Scattered> anonymous_scattered_;
+  std::size_t simple_count_ = 0;
 };
 
 }  // namespace

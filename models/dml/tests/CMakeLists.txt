@@ -4,13 +4,16 @@ add_executable(gnomon_dml_tests
   cli_check_sweep_test.cpp
   cli_test.cpp
   conformance_test.cpp
+  fuse_operands_test.cpp
   hand_values_test.cpp
   jacobian_test.cpp
   large_model_test.cpp
   malformed_test.cpp
   metadata_test.cpp
   synthetic_test.cpp
+  table_test.cpp
   uncertainty_test.cpp
+  variable_flags_test.cpp
   ${PROJECT_SOURCE_DIR}/apps/gnomon/cmd_dml.cpp)
 target_link_libraries(gnomon_dml_tests PRIVATE gnomon_dml gnomon_studies GTest::gtest_main)
 target_compile_definitions(gnomon_dml_tests PRIVATE
