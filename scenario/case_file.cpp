@@ -6,6 +6,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <tuple>
 #include <utility>
 
 #include "core/units.hpp"
@@ -98,6 +99,25 @@ CaseFile CaseFile::load(const std::string& path) {
   return cf;
 }
 
+namespace {
+
+// "[kind]" or "[kind name]" -> (kind, name); `err` throws naming the line.
+template <class Err>
+std::pair<std::string, std::string> section_header(std::string_view line, const Err& err) {
+  if (line.back() != ']') err("section header without a closing ']'");
+  std::string_view inner = trim(line.substr(1, line.size() - 2));
+  const auto space = inner.find_first_of(" \t");
+  std::string_view kind = inner.substr(0, space);
+  std::string_view name =
+      space == std::string_view::npos ? std::string_view{} : trim(inner.substr(space));
+  if (!valid_identifier(kind) || (!name.empty() && !valid_identifier(name))) {
+    err("bad section name \"" + std::string(inner) + "\"");
+  }
+  return {std::string(kind), std::string(name)};
+}
+
+}  // namespace
+
 CaseFile CaseFile::parse(const std::string& text, const std::string& path) {
   CaseFile cf;
   cf.path_ = path;
@@ -117,33 +137,21 @@ CaseFile CaseFile::parse(const std::string& text, const std::string& path) {
     };
     if (line.find('\0') != std::string_view::npos) err("binary data in a case file");
     // A comment starts at '#' or ';' anywhere on the line.
-    const auto hash = line.find_first_of("#;");
-    if (hash != std::string_view::npos) line = line.substr(0, hash);
-    line = trim(line);
+    line = trim(line.substr(0, line.find_first_of("#;")));
     if (line.empty()) continue;
     if (line.front() == '[') {
-      if (line.back() != ']') err("section header without a closing ']'");
-      std::string_view inner = trim(line.substr(1, line.size() - 2));
-      const auto space = inner.find_first_of(" \t");
-      std::string_view kind = inner.substr(0, space);
-      std::string_view name =
-          space == std::string_view::npos ? std::string_view{} : trim(inner.substr(space));
-      if (!valid_identifier(kind)) err("bad section name \"" + std::string(inner) + "\"");
-      if (!name.empty() && !valid_identifier(name)) {
-        err("bad section name \"" + std::string(inner) + "\"");
-      }
-      section = kind;
-      section_name = name;
+      std::tie(section, section_name) = section_header(line, err);
       // A set, not a scan of sections_: a 1 MiB file of 115,000 headers took 16 s.
       if (!seen_sections.emplace(section, section_name).second) {
-        err("section [" + std::string(inner) + "] appears twice");
+        err("section [" + std::string(trim(line.substr(1, line.size() - 2))) + "] appears twice");
       }
       cf.sections_.emplace_back(section, section_name);
       continue;
     }
     const auto eq = line.find('=');
-    if (eq == std::string_view::npos)
+    if (eq == std::string_view::npos) {
       err("expected 'key = value', got \"" + std::string(line) + "\"");
+    }
     std::string_view key = trim(line.substr(0, eq));
     std::string_view value = trim(line.substr(eq + 1));
     if (!valid_identifier(key)) err("bad key \"" + std::string(key) + "\"");

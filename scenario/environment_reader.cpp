@@ -181,16 +181,8 @@ environment::WindModel read_wind(const CaseFile& cf) {
   return w;
 }
 
-environment::Turbulence read_turbulence(const CaseFile& cf) {
-  environment::Turbulence t;
-  if (!cf.has_section(kTurb)) return t;
-  const std::string model = cf.required_text(kTurb, "model");
-  if (model == "dryden") {
-    t.model = environment::TurbulenceModel::dryden;
-  } else if (model != "none") {
-    fail_key(cf, kTurb, "model", "\"" + model + "\" is not one of dryden, none");
-  }
-
+// intensity (with wind_speed_20ft) or sigma: how strong the turbulence is.
+void read_turbulence_intensity(const CaseFile& cf, environment::Turbulence& t) {
   const auto intensity = cf.text(kTurb, "intensity");
   const auto sigma = cf.quantity(kTurb, "sigma", Dimension::speed);
   const auto w20 = cf.quantity(kTurb, "wind_speed_20ft", Dimension::speed);
@@ -201,32 +193,46 @@ environment::Turbulence read_turbulence(const CaseFile& cf) {
     if (w20) cf.fail(*entry_of(cf, kTurb, "wind_speed_20ft"), "only with intensity, not sigma");
     require_positive(cf, kTurb, "sigma", *sigma);
     t.sigma_m_s = *sigma;
-  } else if (intensity) {
-    // MIL-F-8785C: light, moderate, severe are exceedance probabilities 1e-2, 1e-3, 1e-5 aloft
-    // and winds of 15, 30, 45 kt at 20 ft near the ground.
-    if (*intensity == "light") {
-      t.exceedance_row = 2;
-      t.wind_speed_20ft_m_s = 15.0 * units::knot;
-    } else if (*intensity == "moderate") {
-      t.exceedance_row = 3;
-      t.wind_speed_20ft_m_s = 30.0 * units::knot;
-    } else if (*intensity == "severe") {
-      t.exceedance_row = 5;
-      t.wind_speed_20ft_m_s = 45.0 * units::knot;
-    } else {
-      fail_key(cf, kTurb, "intensity",
-               "\"" + *intensity + "\" is not one of light, moderate, severe");
-    }
-    if (w20) {
-      if (!(*w20 >= 0.0)) {
-        cf.fail(*entry_of(cf, kTurb, "wind_speed_20ft"), "must not be negative");
-      }
-      t.wind_speed_20ft_m_s = *w20;
-    }
-  } else if (t.active()) {
-    throw CaseError(cf.path() + ": [turbulence]: needs intensity (light, moderate, severe) or " +
-                    "sigma_m_s");
+    return;
   }
+  if (!intensity) {
+    if (t.active()) {
+      throw CaseError(cf.path() + ": [turbulence]: needs intensity (light, moderate, severe) or " +
+                      "sigma_m_s");
+    }
+    return;
+  }
+  // MIL-F-8785C: light, moderate, severe are exceedance probabilities 1e-2, 1e-3, 1e-5 aloft
+  // and winds of 15, 30, 45 kt at 20 ft near the ground.
+  if (*intensity == "light") {
+    t.exceedance_row = 2;
+    t.wind_speed_20ft_m_s = 15.0 * units::knot;
+  } else if (*intensity == "moderate") {
+    t.exceedance_row = 3;
+    t.wind_speed_20ft_m_s = 30.0 * units::knot;
+  } else if (*intensity == "severe") {
+    t.exceedance_row = 5;
+    t.wind_speed_20ft_m_s = 45.0 * units::knot;
+  } else {
+    fail_key(cf, kTurb, "intensity",
+             "\"" + *intensity + "\" is not one of light, moderate, severe");
+  }
+  if (w20) {
+    if (!(*w20 >= 0.0)) cf.fail(*entry_of(cf, kTurb, "wind_speed_20ft"), "must not be negative");
+    t.wind_speed_20ft_m_s = *w20;
+  }
+}
+
+environment::Turbulence read_turbulence(const CaseFile& cf) {
+  environment::Turbulence t;
+  if (!cf.has_section(kTurb)) return t;
+  const std::string model = cf.required_text(kTurb, "model");
+  if (model == "dryden") {
+    t.model = environment::TurbulenceModel::dryden;
+  } else if (model != "none") {
+    fail_key(cf, kTurb, "model", "\"" + model + "\" is not one of dryden, none");
+  }
+  read_turbulence_intensity(cf, t);
   if (auto l = cf.quantity(kTurb, "scale_length", Dimension::length)) {
     require_positive(cf, kTurb, "scale_length", *l);
     t.scale_length_m = *l;

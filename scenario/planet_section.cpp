@@ -72,16 +72,8 @@ std::shared_ptr<const environment::SphericalHarmonics> read_harmonics(
   }
 }
 
-}  // namespace
-
-environment::Planet read_planet(const CaseFile& cf, std::vector<std::string>& notes) {
-  using environment::GravityModel;
-  const std::string preset = cf.text(kPlanet, "preset").value_or("wgs84");
-  auto base = environment::planet_preset(preset);
-  if (!base) fail_at(cf, "preset", "unknown preset \"" + preset + "\" (wgs84, moon, mars)");
-  environment::Planet p = *base;
-  Figure& fig = p.figure;
-
+// shape, equatorial_radius, flattening, radius: the figure over the preset's.
+void read_figure(const CaseFile& cf, const environment::Planet& base, Figure& fig) {
   if (auto s = cf.text(kPlanet, "shape")) {
     fig.shape = choose<Shape>(
         cf, "shape", *s,
@@ -100,18 +92,23 @@ environment::Planet read_planet(const CaseFile& cf, std::vector<std::string>& no
   if (a && !(*a > 0.0)) fail_at(cf, "equatorial_radius", "must be positive");
   if (r && !(*r > 0.0)) fail_at(cf, "radius", "must be positive");
   if (f && !(*f >= 0.0 && *f < 1.0)) fail_at(cf, "flattening", "must be in [0, 1)");
-  if (a || f)
+  if (a || f) {
     fig.ellipsoid = Ellipsoid::from(a.value_or(fig.ellipsoid.a), f.value_or(fig.ellipsoid.f));
+  }
   if (r) {
     fig.radius_m = *r;
     fig.ellipsoid = Ellipsoid::from(*r, 0.0);
-  } else if (fig.shape == Shape::sphere && base->figure.shape != Shape::sphere) {
+  } else if (fig.shape == Shape::sphere && base.figure.shape != Shape::sphere) {
     // A sphere over an ellipsoid preset: the equatorial radius, to which J2 is referred.
     fig.radius_m = fig.ellipsoid.a;
-  } else if (fig.shape == Shape::ellipsoid && base->figure.shape == Shape::sphere) {
+  } else if (fig.shape == Shape::ellipsoid && base.figure.shape == Shape::sphere) {
     fig.ellipsoid = Ellipsoid::from(fig.radius_m, 0.0);
   }
+}
 
+// rotation_rate and gravity; the flat figure's defaults are 0 and uniform.
+void read_rotation_and_gravity_model(const CaseFile& cf, environment::Planet& p) {
+  using environment::GravityModel;
   const auto w = cf.quantity(kPlanet, "rotation_rate", Dimension::angular_rate);
   const auto gravity_text = cf.text(kPlanet, "gravity");
   if (gravity_text) {
@@ -122,7 +119,7 @@ environment::Planet read_planet(const CaseFile& cf, std::vector<std::string>& no
                                       {"zonal", GravityModel::zonal},
                                       {"harmonics", GravityModel::harmonics}});
   }
-  if (fig.shape == Shape::flat) {
+  if (p.figure.shape == Shape::flat) {
     // The tangent plane neither turns nor has a centre: its defaults are 0 and uniform, and
     // anything else said explicitly is an error.
     if (w && *w != 0.0) fail_at(cf, "rotation_rate", "shape = flat does not rotate: must be 0");
@@ -134,7 +131,11 @@ environment::Planet read_planet(const CaseFile& cf, std::vector<std::string>& no
   } else if (w) {
     p.rotation_rate_rad_s = *w;
   }
+}
 
+// gm, j2 and uniform_gravity, each only where its model uses it.
+void read_gravity_constants(const CaseFile& cf, environment::Planet& p) {
+  using environment::GravityModel;
   const auto gm = cf.quantity(kPlanet, "gm", Dimension::gravitational_parameter);
   if (gm && !(*gm > 0.0)) fail_at(cf, "gm", "must be positive");
   if (gm && p.gravity == GravityModel::uniform) fail_at(cf, "gm", "gravity = uniform has no GM");
@@ -150,24 +151,41 @@ environment::Planet read_planet(const CaseFile& cf, std::vector<std::string>& no
   }
   if (g0 && !(*g0 >= 0.0)) fail_at(cf, "uniform_gravity", "must not be negative");
   if (g0) p.uniform_gravity_m_s2 = *g0;
+}
 
+// zonal = J2 J3 ...: the axisymmetric field.
+void read_zonal(const CaseFile& cf, environment::Planet& p) {
+  using environment::GravityModel;
   const auto zonal = cf.text(kPlanet, "zonal");
   if (zonal && p.gravity != GravityModel::zonal) {
     fail_at(cf, "zonal", "zonal is used only with gravity = zonal");
   }
-  if (p.gravity == GravityModel::zonal) {
-    if (!zonal) fail_at(cf, "gravity", "gravity = zonal needs zonal = J2 J3 ...");
-    std::vector<double> j;
-    std::istringstream in(*zonal);
-    for (std::string tok; in >> tok;) {
-      const auto x = parse_number(tok);
-      if (!x) fail_at(cf, "zonal", "\"" + tok + "\" is not a finite number");
-      j.push_back(*x);
-    }
-    if (j.empty()) fail_at(cf, "zonal", "needs at least J2");
-    p.field = std::make_shared<const environment::SphericalHarmonics>(
-        environment::SphericalHarmonics::zonal(p.gm_m3_s2, fig.equatorial_radius_m(), j));
+  if (p.gravity != GravityModel::zonal) return;
+  if (!zonal) fail_at(cf, "gravity", "gravity = zonal needs zonal = J2 J3 ...");
+  std::vector<double> j;
+  std::istringstream in(*zonal);
+  for (std::string tok; in >> tok;) {
+    const auto x = parse_number(tok);
+    if (!x) fail_at(cf, "zonal", "\"" + tok + "\" is not a finite number");
+    j.push_back(*x);
   }
+  if (j.empty()) fail_at(cf, "zonal", "needs at least J2");
+  p.field = std::make_shared<const environment::SphericalHarmonics>(
+      environment::SphericalHarmonics::zonal(p.gm_m3_s2, p.figure.equatorial_radius_m(), j));
+}
+
+}  // namespace
+
+environment::Planet read_planet(const CaseFile& cf, std::vector<std::string>& notes) {
+  using environment::GravityModel;
+  const std::string preset = cf.text(kPlanet, "preset").value_or("wgs84");
+  auto base = environment::planet_preset(preset);
+  if (!base) fail_at(cf, "preset", "unknown preset \"" + preset + "\" (wgs84, moon, mars)");
+  environment::Planet p = *base;
+  read_figure(cf, *base, p.figure);
+  read_rotation_and_gravity_model(cf, p);
+  read_gravity_constants(cf, p);
+  read_zonal(cf, p);
   const bool harmonics_keys =
       cf.text(kPlanet, "harmonics_file") || cf.text(kPlanet, "harmonics_degree");
   if (harmonics_keys && p.gravity != GravityModel::harmonics) {
@@ -221,34 +239,41 @@ std::vector<StopSpec> read_stop(const CaseFile& cf) {
   return out;
 }
 
+namespace {
+
+// The column and SI threshold of one stop condition; false when the name is no output column.
+bool find_stop_column(const StopSpec& stop, const CaseSpec& spec,
+                      const std::vector<std::string>& extras, simulator::StopCondition& s) {
+  const auto& cols = nasa_columns();
+  for (std::size_t i = 0; i < cols.size(); ++i) {
+    const bool nasa = stop.column == cols[i].nasa_name;
+    const bool ground = stop.ground_impact && cols[i].si_name == "altitudeMsl_m";
+    if (!(nasa || ground || stop.column == cols[i].si_name)) continue;
+    s.column = i;
+    s.threshold_si = ground ? spec.environment.planet.ground_altitude_m
+                            : stop.value * (nasa ? cols[i].si_per_nasa : 1.0);
+    return true;
+  }
+  for (std::size_t i = 0; i < extras.size(); ++i) {
+    if (stop.column != extras[i]) continue;
+    s.column = cols.size() + i;
+    s.threshold_si = stop.value;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 std::vector<simulator::StopCondition> resolve_stops(const CaseSpec& spec,
                                                     const models::Vehicle& vehicle) {
   std::vector<simulator::StopCondition> out;
-  const auto& cols = nasa_columns();
   const auto extras = vehicle.extra_column_names();
   for (const StopSpec& stop : spec.stops) {
     simulator::StopCondition s;
     s.reason = stop.reason;
     s.direction = stop.direction;
-    bool found = false;
-    for (std::size_t i = 0; i < cols.size() && !found; ++i) {
-      const bool nasa = stop.column == cols[i].nasa_name;
-      if (nasa || stop.column == cols[i].si_name ||
-          (stop.ground_impact && cols[i].si_name == "altitudeMsl_m")) {
-        s.column = i;
-        s.threshold_si = stop.ground_impact ? spec.environment.planet.ground_altitude_m
-                                            : stop.value * (nasa ? cols[i].si_per_nasa : 1.0);
-        found = true;
-      }
-    }
-    for (std::size_t i = 0; i < extras.size() && !found; ++i) {
-      if (stop.column == extras[i]) {
-        s.column = cols.size() + i;
-        s.threshold_si = stop.value;
-        found = true;
-      }
-    }
-    if (!found) {
+    if (!find_stop_column(stop, spec, extras, s)) {
       throw CaseError(spec.path + ":" + std::to_string(stop.line) + ": when: \"" + stop.column +
                       "\" is not an output column");
     }

@@ -24,7 +24,10 @@ files=("$@")
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 printf '%s\n' "${files[@]}" |
-  xargs -P "$jobs" -I{} clang-tidy-14 -p "$build" --quiet {} >"$log" 2>/dev/null
+  # -Wno-sign-conversion: clang's -Wconversion includes it, GCC's does not, and with -Werror in
+  # the compile database it would come out as an error that .clang-tidy's Checks cannot turn off.
+  xargs -P "$jobs" -I{} clang-tidy-14 -p "$build" --quiet --extra-arg=-Wno-sign-conversion {} \
+    >"$log" 2>/dev/null
 findings=$(grep -c -E ': (warning|error): ' "$log")
 grep -E ': (warning|error): ' "$log" | sort -u
 echo "tidy: $findings findings in ${#files[@]} files"

@@ -280,39 +280,46 @@ class Radau5Integrator final : public Integrator {
         return;
       }
 
-      const double err = estimate_error(h);
-      // Fewer Newton iterations allow a bolder step (Hairer & Wanner's fac).
-      const double safety = opt_.radau5.safety_factor;
-      const int max_newton = opt_.radau5.max_newton_iters;
-      const double fac =
-          std::min(safety, safety * (1 + 2 * max_newton) / (newton.iterations + 2 * max_newton));
-      double quot = std::clamp(std::pow(err, 0.25) / fac, 1.0 / kMaxGrowth, kMaxShrink);
-      double h_new = h / quot;
-      if (err < 1.0) {
-        if (!first_step_) {
-          // Gustafsson's predictive controller: uses the previous accepted step and error to
-          // damp the oscillation of the elementary controller on stiff problems.
-          double facgus = (h_accepted_ / h) * std::pow(err * err / err_accepted_, 0.25) / safety;
-          facgus = std::clamp(facgus, 1.0 / kMaxGrowth, kMaxShrink);
-          quot = std::max(quot, facgus);
-          h_new = h / quot;
-        }
-        h_accepted_ = h;
-        err_accepted_ = std::max(1e-2, err);
-        if (last_rejected_) h_new = std::min(h_new, h);
-        accept(h);
-        need_jacobian_ = theta_ > kKeepJacobianTheta;
-        const double ratio = h_new / h;
-        if (!need_jacobian_ && ratio >= kKeepStepLow && ratio <= kKeepStepHigh) h_new = h;
-        if (opt_.max_step_s > 0.0) h_new = std::min(h_new, opt_.max_step_s);
-        h_ = h_new;
-        return;
-      }
+      if (accept_or_shrink(h, newton)) return;
+    }
+  }
+
+  // The adaptive step's error test: accepts the step and sets the next size (true), or rejects
+  // it and sets the size of the retry (false).
+  bool accept_or_shrink(double h, const NewtonResult& newton) {
+    const double err = estimate_error(h);
+    // Fewer Newton iterations allow a bolder step (Hairer & Wanner's fac).
+    const double safety = opt_.radau5.safety_factor;
+    const int max_newton = opt_.radau5.max_newton_iters;
+    const double fac =
+        std::min(safety, safety * (1 + 2 * max_newton) / (newton.iterations + 2 * max_newton));
+    double quot = std::clamp(std::pow(err, 0.25) / fac, 1.0 / kMaxGrowth, kMaxShrink);
+    double h_new = h / quot;
+    if (err >= 1.0) {
       ++stats_.error_test_fails;
       h_ = first_step_ ? 0.1 * h : h_new;
       last_rejected_ = true;
       if (!jacobian_fresh_) need_jacobian_ = true;
+      return false;
     }
+    if (!first_step_) {
+      // Gustafsson's predictive controller: uses the previous accepted step and error to
+      // damp the oscillation of the elementary controller on stiff problems.
+      double facgus = (h_accepted_ / h) * std::pow(err * err / err_accepted_, 0.25) / safety;
+      facgus = std::clamp(facgus, 1.0 / kMaxGrowth, kMaxShrink);
+      quot = std::max(quot, facgus);
+      h_new = h / quot;
+    }
+    h_accepted_ = h;
+    err_accepted_ = std::max(1e-2, err);
+    if (last_rejected_) h_new = std::min(h_new, h);
+    accept(h);
+    need_jacobian_ = theta_ > kKeepJacobianTheta;
+    const double ratio = h_new / h;
+    if (!need_jacobian_ && ratio >= kKeepStepLow && ratio <= kKeepStepHigh) h_new = h;
+    if (opt_.max_step_s > 0.0) h_new = std::min(h_new, opt_.max_step_s);
+    h_ = h_new;
+    return true;
   }
 
   // Never step past the stop time, and do not leave a sliver before it.
@@ -383,7 +390,9 @@ class Radau5Integrator final : public Integrator {
 
   // ---- simplified Newton on the stage system ------------------------------------------------
 
-  NewtonResult solve_stages(double h) {
+  // The starting stages (from the last collocation polynomial when there is one), their
+  // transformed w, and the error scale of this step.
+  void predict_stages(double h) {
     const auto& c = tab_.c;
     if (dense_.valid() && !first_step_) {
       // Predict the stages by extrapolating the previous collocation polynomial.
@@ -399,7 +408,40 @@ class Radau5Integrator final : public Integrator {
     }
     transform(tab_.t_inv, z1_, z2_, z3_, w1_, w2_, w3_);
     for (int i = 0; i < n_; ++i) scale_[i] = atol_ + rtol_ * std::abs(y_[i]);
+  }
 
+  // The scaled RMS norm of one Newton increment over the three stages.
+  double increment_norm(const Eigen::VectorXd& r1, const Eigen::VectorXcd& r23) const {
+    double sum = 0.0;
+    for (int i = 0; i < n_; ++i) {
+      const double a = r1[i] / scale_[i], b = r23[i].real() / scale_[i],
+                   d = r23[i].imag() / scale_[i];
+      sum += a * a + b * b + d * d;
+    }
+    return std::sqrt(sum / (3.0 * n_));
+  }
+
+  // After iteration it >= 2: updates the contraction rate theta_ and faccon_; a result when the
+  // iteration diverges or will not converge within the iterations left.
+  std::optional<NewtonResult> contraction_check(int it, double dyno, double dyno_old,
+                                                double& theta_q_old, bool fixed) {
+    const int max_newton = opt_.radau5.max_newton_iters;
+    const double theta_q = dyno / dyno_old;
+    theta_ = it == 2 ? theta_q : std::sqrt(theta_q * theta_q_old);
+    theta_q_old = theta_q;
+    if (theta_ >= 0.99) return NewtonResult{false, it, 0.5};
+    faccon_ = theta_ / (1.0 - theta_);
+    // Predicted error after the remaining iterations; give up early if it will not do.
+    const double predicted = faccon_ * dyno * std::pow(theta_, max_newton - 1 - it) / newton_tol_;
+    if (predicted >= 1.0 && !fixed) {
+      const double q = std::clamp(predicted, 1e-4, 20.0);
+      return NewtonResult{false, it, 0.8 * std::pow(q, -1.0 / (4.0 + max_newton - 1 - it))};
+    }
+    return std::nullopt;
+  }
+
+  NewtonResult solve_stages(double h) {
+    predict_stages(h);
     faccon_ = std::pow(std::max(faccon_, kEps), 0.8);
     theta_ = 1.0;
     double dyno_old = 0.0, theta_q_old = 1.0;
@@ -421,26 +463,11 @@ class Radau5Integrator final : public Integrator {
       ++stats_.linear_solves;
       ++stats_.newton_iters;
 
-      double sum = 0.0;
-      for (int i = 0; i < n_; ++i) {
-        const double a = r1[i] / scale_[i], b = r23[i].real() / scale_[i],
-                     d = r23[i].imag() / scale_[i];
-        sum += a * a + b * b + d * d;
-      }
-      const double dyno = std::sqrt(sum / (3.0 * n_));
+      const double dyno = increment_norm(r1, r23);
       if (!std::isfinite(dyno)) return {false, it, 0.5};
       if (it > 1) {
-        const double theta_q = dyno / dyno_old;
-        theta_ = it == 2 ? theta_q : std::sqrt(theta_q * theta_q_old);
-        theta_q_old = theta_q;
-        if (theta_ >= 0.99) return {false, it, 0.5};
-        faccon_ = theta_ / (1.0 - theta_);
-        // Predicted error after the remaining iterations; give up early if it will not do.
-        const double predicted =
-            faccon_ * dyno * std::pow(theta_, max_newton - 1 - it) / newton_tol_;
-        if (predicted >= 1.0 && !fixed) {
-          const double q = std::clamp(predicted, 1e-4, 20.0);
-          return {false, it, 0.8 * std::pow(q, -1.0 / (4.0 + max_newton - 1 - it))};
+        if (auto gave_up = contraction_check(it, dyno, dyno_old, theta_q_old, fixed)) {
+          return *gave_up;
         }
       }
       dyno_old = std::max(dyno, kEps);

@@ -51,6 +51,19 @@ class SphericalHarmonics {
   Vec3<T> acceleration(const Vec3<T>& r_m) const;
 
  private:
+  // One order m's sums down its column n = m..degree: the potential (lc, ls), radial (rc, rs)
+  // and latitude (fc, fs) terms against cos and sin m lambda.
+  template <class T>
+  struct ColumnSums {
+    T lc, ls, rc, rs, fc, fs;
+  };
+  // The column of order m at t = sin phi, u = cos phi, rho = R / r (rho_m = rho^m). For m = 1
+  // it also adds the m = 0 latitude derivative to d_phi; `use` is false for an order the field
+  // leaves out, whose column is still walked for that term.
+  template <class T>
+  ColumnSums<T> column(int m, bool use, const T& t, const T& u, const T& rho, const T& rho_m,
+                       const T& zero, T& d_phi) const;
+
   double gm_;
   double radius_;
   int degree_;
@@ -60,6 +73,47 @@ class SphericalHarmonics {
   std::vector<double> sectorial_;  // P̃mm
   std::vector<double> e0_;         // e_n0 = sqrt(n (n + 1) / 2)
 };
+
+template <class T>
+SphericalHarmonics::ColumnSums<T> SphericalHarmonics::column(int m, bool use, const T& t,
+                                                             const T& u, const T& rho,
+                                                             const T& rho_m, const T& zero,
+                                                             T& d_phi) const {
+  ColumnSums<T> c{zero, zero, zero, zero, zero, zero};
+  T prev = zero;  // P̃(n-1)m
+  T cur = zero + sectorial_[static_cast<std::size_t>(m)];
+  T rho_n = rho_m;
+  for (int n = m; n <= degree_; ++n) {
+    if (n > m) {
+      const std::size_t k = index(n, m);
+      const T next = a_[k] * t * cur - b_[k] * prev;
+      prev = cur;
+      cur = next;
+      rho_n = rho_n * rho;
+    }
+    const std::size_t k = index(n, m);
+    const T w = rho_n * cur;
+    if (m == 1) {
+      // The m = 0 latitude derivative, e_n0 cos(phi) P̃n1, with C̄n0.
+      d_phi = d_phi + (e0_[static_cast<std::size_t>(n)] * c_[index(n, 0)]) * u * w;
+    }
+    if (!use) continue;
+    const double cnm = c_[k];
+    const double snm = s_[k];
+    if (cnm == 0.0 && snm == 0.0) continue;
+    const double n1 = n + 1.0;
+    c.lc = c.lc + cnm * w;
+    c.ls = c.ls + snm * w;
+    c.rc = c.rc + (n1 * cnm) * w;
+    c.rs = c.rs + (n1 * snm) * w;
+    if (m > 0) {
+      const T dw = f_[k] * rho_n * prev - static_cast<double>(n) * t * w;
+      c.fc = c.fc + cnm * dw;
+      c.fs = c.fs + snm * dw;
+    }
+  }
+  return c;
+}
 
 template <class T>
 Vec3<T> SphericalHarmonics::acceleration(const Vec3<T>& r_m) const {
@@ -100,44 +154,12 @@ Vec3<T> SphericalHarmonics::acceleration(const Vec3<T>& r_m) const {
     }
     if (m > degree_) break;
     const bool use = m <= max_order_;
-    T lc = zero, ls = zero, rc = zero, rs = zero, fc = zero, fs = zero;
-    T prev = zero;  // P̃(n-1)m
-    T cur = zero + sectorial_[static_cast<std::size_t>(m)];
-    T rho_n = rho_m;
-    for (int n = m; n <= degree_; ++n) {
-      if (n > m) {
-        const std::size_t k = index(n, m);
-        const T next = a_[k] * t * cur - b_[k] * prev;
-        prev = cur;
-        cur = next;
-        rho_n = rho_n * rho;
-      }
-      const std::size_t k = index(n, m);
-      const T w = rho_n * cur;
-      if (m == 1) {
-        // The m = 0 latitude derivative, e_n0 cos(phi) P̃n1, with C̄n0.
-        d_phi = d_phi + (e0_[static_cast<std::size_t>(n)] * c_[index(n, 0)]) * u * w;
-      }
-      if (!use) continue;
-      const double cnm = c_[k];
-      const double snm = s_[k];
-      if (cnm == 0.0 && snm == 0.0) continue;
-      const double n1 = n + 1.0;
-      lc = lc + cnm * w;
-      ls = ls + snm * w;
-      rc = rc + (n1 * cnm) * w;
-      rs = rs + (n1 * snm) * w;
-      if (m > 0) {
-        const T dw = f_[k] * rho_n * prev - static_cast<double>(n) * t * w;
-        fc = fc + cnm * dw;
-        fs = fs + snm * dw;
-      }
-    }
+    const ColumnSums<T> c = column(m, use, t, u, rho, rho_m, zero, d_phi);
     if (!use) continue;
-    d_r = d_r + u_m * (rc * cos_m + rs * sin_m);
+    d_r = d_r + u_m * (c.rc * cos_m + c.rs * sin_m);
     if (m > 0) {
-      d_phi = d_phi + u_m1 * (fc * cos_m + fs * sin_m);
-      d_lam = d_lam + static_cast<double>(m) * u_m1 * (ls * cos_m - lc * sin_m);
+      d_phi = d_phi + u_m1 * (c.fc * cos_m + c.fs * sin_m);
+      d_lam = d_lam + static_cast<double>(m) * u_m1 * (c.ls * cos_m - c.lc * sin_m);
     }
   }
   const T k = gm_ / r2;
