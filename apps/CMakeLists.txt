@@ -4,6 +4,7 @@ add_executable(gnomon
   gnomon/cmd_bench.cpp
   gnomon/cmd_converge.cpp
   gnomon/cmd_dml.cpp
+  gnomon/cmd_help.cpp
   gnomon/cmd_run.cpp
   gnomon/cmd_trim.cpp
   gnomon/cmd_validate.cpp

@@ -2,6 +2,7 @@
 # trim as a step, event parameters resolved), and a scenario run into a validation table.
 add_library(gnomon_scenario STATIC
   case_file.cpp
+  case_schema.cpp
   environment_reader.cpp
   parse_case.cpp
   planet_section.cpp

@@ -33,12 +33,9 @@ bool valid_identifier(std::string_view s) {
   return true;
 }
 
-struct UnitSuffix {
-  const char* suffix;
-  double si;
-};
+}  // namespace
 
-std::vector<UnitSuffix> suffixes(Dimension d) {
+std::vector<UnitSuffix> unit_suffixes(Dimension d) {
   switch (d) {
     case Dimension::length:
       return {{"ft", units::ft}, {"m", 1.0}, {"km", 1000.0}, {"nmi", units::nmi}};
@@ -65,8 +62,6 @@ std::vector<UnitSuffix> suffixes(Dimension d) {
   }
   return {};
 }
-
-}  // namespace
 
 std::optional<double> parse_number(std::string_view s) {
   s = trim(s);
@@ -138,7 +133,7 @@ CaseFile CaseFile::parse(const std::string& text, const std::string& path) {
       if (!seen_sections.emplace(section, section_name).second) {
         err("section [" + std::string(inner) + "] appears twice");
       }
-      cf.sections_.emplace_back(section, section_name);
+      cf.sections_.push_back(CaseSection{section, section_name, line_no});
       continue;
     }
     const auto eq = line.find('=');
@@ -160,13 +155,19 @@ void CaseFile::fail(const CaseEntry& e, const std::string& message) const {
   throw CaseError(path_ + ":" + std::to_string(e.line) + ": " + e.key + ": " + message);
 }
 
+void CaseFile::fail(const CaseSection& s, const std::string& message) const {
+  const std::string header = "[" + s.section + (s.name.empty() ? "" : " " + s.name) + "]";
+  if (s.line == 0) throw CaseError(path_ + ": " + header + ": " + message);
+  throw CaseError(path_ + ":" + std::to_string(s.line) + ": " + header + ": " + message);
+}
+
 namespace {
 
 // The key without its unit suffix, if it has one of any dimension ("altitude_ft" -> "altitude").
 std::optional<std::string> quantity_base(const std::string& key) {
   std::size_t best = 0;
   for (auto d = static_cast<int>(Dimension::length); d < static_cast<int>(Dimension::none); ++d) {
-    for (const auto& u : suffixes(static_cast<Dimension>(d))) {
+    for (const auto& u : unit_suffixes(static_cast<Dimension>(d))) {
       const std::string tail = std::string("_") + u.suffix;
       if (key.size() > tail.size() && key.ends_with(tail)) best = std::max(best, tail.size());
     }
@@ -207,7 +208,7 @@ void CaseFile::set(const std::string& parameter, const std::string& value,
     if (e.section != section || e.section_name != name) return false;
     return e.key == key || (base && quantity_base(e.key) == base);
   });
-  if (!has_section(section, name)) sections_.emplace_back(section, name);
+  if (!has_section(section, name)) sections_.push_back(CaseSection{section, name, 0});
   entries_.push_back(CaseEntry{section, name, key, std::string(v), 0, false, origin});
 }
 
@@ -227,14 +228,14 @@ const CaseEntry* CaseFile::find(std::string_view section, std::string_view key,
 std::vector<std::string> CaseFile::section_names(std::string_view section) const {
   std::vector<std::string> names;
   for (const auto& s : sections_) {
-    if (s.first == section) names.push_back(s.second);
+    if (s.section == section) names.push_back(s.name);
   }
   return names;
 }
 
 bool CaseFile::has_section(std::string_view section, std::string_view name) const {
   for (const auto& s : sections_) {
-    if (s.first == section && s.second == name) return true;
+    if (s.section == section && s.name == name) return true;
   }
   return false;
 }
@@ -272,7 +273,7 @@ std::optional<std::vector<double>> CaseFile::quantity_list(std::string_view sect
                                                            std::string_view section_name) const {
   const CaseEntry* hit = nullptr;
   double factor = 1.0;
-  for (const auto& u : suffixes(dim)) {
+  for (const auto& u : unit_suffixes(dim)) {
     std::string key(base);
     if (*u.suffix) key += std::string("_") + u.suffix;
     if (const CaseEntry* e = find(section, key, section_name)) {
@@ -309,7 +310,7 @@ double CaseFile::required_quantity(std::string_view section, std::string_view ba
   auto v = quantity(section, base, dim, section_name);
   if (!v) {
     std::string units;
-    for (const auto& u : suffixes(dim)) {
+    for (const auto& u : unit_suffixes(dim)) {
       units += (units.empty() ? "" : " or ") + std::string(base) + "_" + u.suffix;
     }
     throw CaseError(path_ + ": [" + std::string(section) + "]: missing required key " + units);

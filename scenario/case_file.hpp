@@ -39,6 +39,14 @@ enum class Dimension {
   none
 };
 
+// The unit suffixes a key of a dimension may carry ("ft", "m", ...; "" for none) and each
+// one's SI factor, in the order help texts list them.
+struct UnitSuffix {
+  const char* suffix;
+  double si;
+};
+std::vector<UnitSuffix> unit_suffixes(Dimension d);
+
 struct CaseEntry {
   std::string section;       // "vehicle", or "event" for [event NAME]
   std::string section_name;  // NAME of a named section, else empty
@@ -47,6 +55,14 @@ struct CaseEntry {
   int line = 0;  // 0 for a value set from outside the file (CaseFile::set)
   mutable bool used = false;
   std::string origin;  // where a value set from outside came from ("--set initial.altitude_ft")
+};
+
+// A section header: [section] or [section name], with its line (0 for a section an override
+// added).
+struct CaseSection {
+  std::string section;
+  std::string name;
+  int line = 0;
 };
 
 class CaseFile {
@@ -88,6 +104,11 @@ class CaseFile {
   std::vector<const CaseEntry*> entries_in(std::string_view section,
                                            std::string_view section_name = {}) const;
 
+  // Everything in the file, in file order (overrides last), for checks of the whole file
+  // (case_schema.hpp). Reading through these marks nothing used.
+  const std::vector<CaseEntry>& entries() const { return entries_; }
+  const std::vector<CaseSection>& sections() const { return sections_; }
+
   // Sets the parameter SECTION.KEY (or event.NAME.KEY; docs/architecture.md, "Parameter
   // names") to `value` as if the file said so: the key, and the same quantity in any other unit
   // (altitude_ft replaces altitude_m), are replaced, so the value is read and checked exactly as
@@ -100,6 +121,8 @@ class CaseFile {
 
   // "FILE:LINE: key: message" for an entry.
   [[noreturn]] void fail(const CaseEntry& e, const std::string& message) const;
+  // "FILE:LINE: [section name]: message" for a section header.
+  [[noreturn]] void fail(const CaseSection& s, const std::string& message) const;
 
  private:
   const CaseEntry* find(std::string_view section, std::string_view key,
@@ -107,7 +130,7 @@ class CaseFile {
   std::string path_;
   std::string directory_;
   std::vector<CaseEntry> entries_;
-  std::vector<std::pair<std::string, std::string>> sections_;  // (section, name) in order
+  std::vector<CaseSection> sections_;  // in file order
 };
 
 // Parses a whole-string number (no trailing junk); nullopt if it is not one or not finite.

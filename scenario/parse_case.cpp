@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "scenario/case_file.hpp"
+#include "scenario/case_schema.hpp"
 #include "scenario/case_spec.hpp"
 
 #include "core/geodesy.hpp"
@@ -165,6 +166,9 @@ CaseSpec parse_case(const std::string& id_or_path, const std::vector<Override>& 
   c.path = resolve_case_path(id_or_path);
   CaseFile cf = CaseFile::load(c.path);
   for (const Override& o : overrides) cf.set(o.parameter, o.value, o.parameter + " = " + o.value);
+  // The schema first, so a misspelt key or value gets its message before any reader trips over
+  // what is missing; check_all_used() below stays as the guard for a key a reader forgot.
+  check_case_schema(cf);
   c.id = fs::path(c.path).stem().string();
   c.title = cf.required_text("case", "title");
   cf.text("case", "description");

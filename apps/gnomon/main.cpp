@@ -19,7 +19,7 @@ commands:
   bench           wall time, work and accuracy of cases x solvers x tolerances
   trim CASE       trim the F-16 for level flight at the case's initial point
   dml SUBCOMMAND  check, evaluate or describe DAVE-ML model files
-  help            this text
+  help [TOPIC]    this text; `gnomon help case-file` lists every case-file key
 
 CASE is a bundled id (atmos_01) or a path to a case file.
 `gnomon COMMAND --help` describes a command's options.
@@ -36,9 +36,14 @@ int main(int argc, char** argv) {
   const std::string cmd = args.front();
   args.erase(args.begin());
   try {
-    if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+    if (cmd == "--help" || cmd == "-h") {
       std::cout << kUsage;
       return 0;
+    }
+    if (cmd == "help") {
+      // Bare `gnomon help`: the commands, then the topics it can describe.
+      if (args.empty()) std::cout << kUsage << "\n";
+      return gnomon::cli::cmd_help(args);
     }
     if (cmd == "--version") {
       std::cout << "gnomon " << GNOMON_VERSION << "\n";
