@@ -74,10 +74,12 @@ constexpr SectionSchema kSections[] = {
      .named = true,
      .description = "One per event, each with its own NAME: at time, set or step vehicle "
                     "parameters (command steps).",
-     .other_keys = "PARAMETER[_UNIT] = VALUE sets a vehicle parameter at the event time; "
-                   "delta_PARAMETER[_UNIT] = VALUE adds to it. Units: ft, m, kt, ft_s, m_s, "
-                   "deg, rad, s, deg_s, rad_s, kg. Which parameters exist depends on the vehicle "
-                   "(an unknown one is refused with the vehicle's list)."},
+     .other_keys = "`PARAMETER[_UNIT] = VALUE` sets a vehicle parameter at the event time; "
+                   "`delta_PARAMETER[_UNIT] = VALUE` adds to it. Units: ft, m, kt, ft_s, m_s, "
+                   "deg, rad, s, deg_s, rad_s, kg. Which parameters exist depends on the vehicle; "
+                   "they are resolved when the scenario is built, and an unknown one is refused "
+                   "there with the vehicle's list (for example altitude_command_ft on the "
+                   "F-16)."},
 };
 
 constexpr KeySchema kKeys[] = {

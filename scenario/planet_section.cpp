@@ -78,7 +78,7 @@ environment::Planet read_planet(const CaseFile& cf, std::vector<std::string>& no
   using environment::GravityModel;
   const std::string preset = cf.text(kPlanet, "preset").value_or("wgs84");
   auto base = environment::planet_preset(preset);
-  if (!base) fail_at(cf, "preset", "unknown preset \"" + preset + "\" (wgs84, moon, mars)");
+  if (!base) fail_at(cf, "preset", "\"" + preset + "\" is not one of wgs84, moon, mars");
   environment::Planet p = *base;
   Figure& fig = p.figure;
 

@@ -16,3 +16,8 @@ add_test(NAME layering COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/ch
                                ${PROJECT_SOURCE_DIR})
 add_test(NAME layering.self_test
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py --self-test)
+
+# docs/case-file.md is what this build's `gnomon help case-file --markdown` prints from the
+# case-file schema (scripts/case_file_doc.sh regenerates it).
+add_test(NAME docs.case_file
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/case_file_doc.sh --check $<TARGET_FILE:gnomon>)

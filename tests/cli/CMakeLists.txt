@@ -26,3 +26,6 @@ set_tests_properties(readme.outputs PROPERTIES TIMEOUT 300)
 add_test(NAME cli.set_option
          COMMAND ${CMAKE_COMMAND} -E env GNOMON=$<TARGET_FILE:gnomon>
                  bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_set.sh)
+add_test(NAME cli.help
+         COMMAND ${CMAKE_COMMAND} -E env GNOMON=$<TARGET_FILE:gnomon>
+                 bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_help.sh)

@@ -9,7 +9,7 @@ bad() {  # bad NAME PLANET_LINES PATTERN
 bad neg_radius '[planet]\nshape = sphere\nradius_m = -5\n' 'neg_radius.case:14: radius_m: must be positive'
 bad neg_eq '[planet]\nequatorial_radius_km = -1\n' 'neg_eq.case:13: equatorial_radius_km: must be positive'
 bad flat1 '[planet]\nflattening = 1\n' 'flat1.case:13: flattening: must be in \[0, 1\)'
-bad preset '[planet]\npreset = venus\n' 'preset.case:13: preset: unknown preset "venus"'
+bad preset '[planet]\npreset = venus\n' 'preset.case:13: preset: "venus" is not one of wgs84, moon, mars'
 bad sphere_f '[planet]\nshape = sphere\nflattening = 0.003\n' 'sphere_f.case:14: flattening: shape = sphere takes radius'
 bad flat_rot '[planet]\nshape = flat\nrotation_rate_rad_s = 1e-5\n' 'flat_rot.case:14: rotation_rate_rad_s: shape = flat does not rotate'
 bad flat_grav '[planet]\nshape = flat\ngravity = j2\n' 'flat_grav.case:14: gravity: shape = flat takes gravity = uniform only'
