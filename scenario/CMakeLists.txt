@@ -17,3 +17,5 @@ target_link_libraries(gnomon_scenario PUBLIC gnomon_simulator gnomon_eom gnomon_
 target_compile_definitions(gnomon_scenario PRIVATE GNOMON_SOURCE_DIR="${GNOMON_SOURCE_DIR}")
 # The library's former name, for branches that still link it.
 add_library(gnomon_runner ALIAS gnomon_scenario)
+
+add_subdirectory(tests)

@@ -1,0 +1,3 @@
+add_executable(case_schema_test case_schema_test.cpp)
+target_link_libraries(case_schema_test PRIVATE gnomon_scenario GTest::gtest_main)
+gtest_discover_tests(case_schema_test)
