@@ -315,13 +315,13 @@ constexpr KeySchema kKeys[] = {
                     "point."},
     {.section = "vehicle",
      .key = "throttle_trim",
-     .default_value = "the model file's",
+     .default_value = "the control model's",
      .applies = type_is(kF16),
      .unit = "fraction",
      .description = "Throttle feed-forward when the case does not trim (not with [trim])."},
     {.section = "vehicle",
      .key = "long_stick_trim",
-     .default_value = "the model file's",
+     .default_value = "the control model's",
      .applies = type_is(kF16),
      .unit = "fraction",
      .description = "Longitudinal stick feed-forward when the case does not trim (not with "
@@ -693,6 +693,12 @@ std::string not_applicable(const CaseFile& cf, const Applies& a) {
   if (a.key.empty()) return {};
   const auto value = condition_value(cf, a);
   if (!value || std::find(a.values.begin(), a.values.end(), *value) != a.values.end()) return {};
+  // A condition on a value that is itself wrong (type = glider) is that key's error.
+  const KeySchema* owner = find_key(a.section, a.key);
+  if (owner &&
+      std::find(owner->allowed.begin(), owner->allowed.end(), *value) == owner->allowed.end()) {
+    return {};
+  }
   return "only with " + std::string(a.key) + " = " + join(a.values, " or ") + " (this case has " +
          *value + ")";
 }

@@ -298,6 +298,9 @@ TEST(CaseSchema, AValueOutsideTheAllowedOnesIsRefused) {
             "x.case:13: ground_impact: \"yes\" is not one of true, false");
   EXPECT_EQ(error_of(with("type = dml_body", "type = glider")),
             "x.case:9: type: \"glider\" is not one of dml_body, f16, twostage");
+  // A key that depends on the type, before the bad type: the type is the error.
+  EXPECT_EQ(error_of(with("type = dml_body", "prop_model = p.dml\ntype = glider")),
+            "x.case:10: type: \"glider\" is not one of dml_body, f16, twostage");
 }
 
 TEST(CaseSchema, AQuantityNeedsOneOfItsUnits) {
