@@ -93,6 +93,54 @@ CaseFile CaseFile::load(const std::string& path) {
   return cf;
 }
 
+namespace {
+
+// The line without its comment (from '#' or ';' anywhere) and surrounding blanks.
+std::string_view content_of(std::string_view line) {
+  const auto hash = line.find_first_of("#;");
+  if (hash != std::string_view::npos) line = line.substr(0, hash);
+  return trim(line);
+}
+
+struct Header {
+  std::string kind;
+  std::string name;
+  std::string inner;  // as written between the brackets, for messages
+};
+
+// "[kind]" or "[kind name]"; `err` throws.
+template <class Fail>
+Header read_header(std::string_view line, const Fail& err) {
+  if (line.back() != ']') err("section header without a closing ']'");
+  const std::string_view inner = trim(line.substr(1, line.size() - 2));
+  const auto space = inner.find_first_of(" \t");
+  const std::string_view kind = inner.substr(0, space);
+  const std::string_view name =
+      space == std::string_view::npos ? std::string_view{} : trim(inner.substr(space));
+  if (!valid_identifier(kind) || (!name.empty() && !valid_identifier(name))) {
+    err("bad section name \"" + std::string(inner) + "\"");
+  }
+  return Header{std::string(kind), std::string(name), std::string(inner)};
+}
+
+// "key = value" inside a section; `err` throws.
+template <class Fail>
+std::pair<std::string_view, std::string_view> read_key_value(std::string_view line, bool in_section,
+                                                             const Fail& err) {
+  const auto eq = line.find('=');
+  if (eq == std::string_view::npos) {
+    err("expected 'key = value', got \"" + std::string(line) + "\"");
+  }
+  const std::string_view key = trim(line.substr(0, eq));
+  const std::string_view value = trim(line.substr(eq + 1));
+  if (!valid_identifier(key)) err("bad key \"" + std::string(key) + "\"");
+  if (!in_section) err(std::string(key) + ": key outside any [section]");
+  if (value.empty()) err(std::string(key) + ": empty value");
+  return {key, value};
+}
+
+}  // namespace
+
 CaseFile CaseFile::parse(const std::string& text, const std::string& path) {
   CaseFile cf;
   cf.path_ = path;
@@ -104,46 +152,27 @@ CaseFile CaseFile::parse(const std::string& text, const std::string& path) {
   while (pos <= text.size()) {
     std::size_t end = text.find('\n', pos);
     if (end == std::string::npos) end = text.size();
-    std::string_view line(text.data() + pos, end - pos);
+    const std::string_view raw(text.data() + pos, end - pos);
     pos = end + 1;
     ++line_no;
     const auto err = [&](const std::string& m) {
       throw CaseError(path + ":" + std::to_string(line_no) + ": " + m);
     };
-    if (line.find('\0') != std::string_view::npos) err("binary data in a case file");
-    // A comment starts at '#' or ';' anywhere on the line.
-    const auto hash = line.find_first_of("#;");
-    if (hash != std::string_view::npos) line = line.substr(0, hash);
-    line = trim(line);
+    if (raw.find('\0') != std::string_view::npos) err("binary data in a case file");
+    const std::string_view line = content_of(raw);
     if (line.empty()) continue;
     if (line.front() == '[') {
-      if (line.back() != ']') err("section header without a closing ']'");
-      std::string_view inner = trim(line.substr(1, line.size() - 2));
-      const auto space = inner.find_first_of(" \t");
-      std::string_view kind = inner.substr(0, space);
-      std::string_view name =
-          space == std::string_view::npos ? std::string_view{} : trim(inner.substr(space));
-      if (!valid_identifier(kind)) err("bad section name \"" + std::string(inner) + "\"");
-      if (!name.empty() && !valid_identifier(name)) {
-        err("bad section name \"" + std::string(inner) + "\"");
-      }
-      section = kind;
-      section_name = name;
+      Header h = read_header(line, err);
       // A set, not a scan of sections_: a 1 MiB file of 115,000 headers took 16 s.
-      if (!seen_sections.emplace(section, section_name).second) {
-        err("section [" + std::string(inner) + "] appears twice");
+      if (!seen_sections.emplace(h.kind, h.name).second) {
+        err("section [" + h.inner + "] appears twice");
       }
+      section = std::move(h.kind);
+      section_name = std::move(h.name);
       cf.sections_.push_back(CaseSection{section, section_name, line_no});
       continue;
     }
-    const auto eq = line.find('=');
-    if (eq == std::string_view::npos)
-      err("expected 'key = value', got \"" + std::string(line) + "\"");
-    std::string_view key = trim(line.substr(0, eq));
-    std::string_view value = trim(line.substr(eq + 1));
-    if (!valid_identifier(key)) err("bad key \"" + std::string(key) + "\"");
-    if (section.empty()) err(std::string(key) + ": key outside any [section]");
-    if (value.empty()) err(std::string(key) + ": empty value");
+    const auto [key, value] = read_key_value(line, !section.empty(), err);
     cf.entries_.push_back(
         CaseEntry{section, section_name, std::string(key), std::string(value), line_no, false, {}});
   }
