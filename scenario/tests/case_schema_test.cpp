@@ -10,9 +10,12 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 #include <string>
+#include <tuple>
+#include <variant>
 #include <vector>
 
 #include "scenario/case_spec.hpp"
@@ -350,6 +353,100 @@ TEST(CaseSchema, EventKeysAreVehicleParametersResolvedLater) {
   EXPECT_EQ(error_of(text), "");
   EXPECT_EQ(error_of(std::string(kGood) + "[event step]\ntime = 0.5\nx = 3\n"),
             "x.case:13: time: needs a unit: time_s");
+}
+
+// The documented default is what the reader does without the key: a case with the key set to
+// the table's default reads the same as the case without it.
+TEST(CaseSchema, DocumentedDefaultsAreTheReadersDefaults) {
+  const TempDir tmp;
+  const std::string sphere = tmp.write("sphere.case", kGood);
+  const std::string turbulent = tmp.write(
+      "turbulent.case", std::string(kGood) + "[turbulence]\nmodel = dryden\nintensity = light\n");
+  const std::string f16 = tmp.write(
+      "f16.case", with("type = dml_body\naero_model = none\ninertia_model = brick_inertia.dml",
+                       "type = f16\naero_model = F16_aero.dml\nprop_model = F16_prop.dml\n"
+                       "inertia_model = F16_inertia.dml\ncontrol_model = F16_control.dml\n"
+                       "[trim]"));
+  using Read = std::function<double(const CaseSpec&)>;
+  const auto f16_config = [](const CaseSpec& c) { return std::get<F16Spec>(c.vehicle).config; };
+  const std::vector<std::tuple<std::string, std::string, Read>> checks = {
+      {sphere, "case.output_interval", [](const CaseSpec& c) { return c.output_interval_s; }},
+      {sphere, "initial.velocity_ned",
+       [](const CaseSpec& c) { return c.initial.velocity_ned_m_s.norm(); }},
+      {sphere, "initial.euler", [](const CaseSpec& c) { return c.initial.euler_rad.norm(); }},
+      {sphere, "initial.body_rate",
+       [](const CaseSpec& c) { return c.initial.body_rate_rad_s.norm(); }},
+      {sphere, "initial.body_rate_frame",
+       [](const CaseSpec& c) { return double(int(c.initial.body_rate_frame)); }},
+      {sphere, "solver.method", [](const CaseSpec& c) { return double(int(c.solver.method)); }},
+      {sphere, "solver.rtol", [](const CaseSpec& c) { return c.solver.rtol; }},
+      {sphere, "solver.atol", [](const CaseSpec& c) { return c.solver.atol; }},
+      {sphere, "solver.max_step", [](const CaseSpec& c) { return c.solver.max_step_s; }},
+      {sphere, "environment.atmosphere",
+       [](const CaseSpec& c) { return double(int(c.environment.atmosphere.model)); }},
+      {sphere, "environment.temperature_offset_K",
+       [](const CaseSpec& c) { return c.environment.atmosphere.temperature_offset_K; }},
+      {sphere, "environment.wind_ned",
+       [](const CaseSpec& c) { return c.environment.wind.ned_m_s.norm(); }},
+      {sphere, "environment.wind_shear_ned",
+       [](const CaseSpec& c) { return c.environment.wind.shear_ned_per_m.norm(); }},
+      {sphere, "planet.preset", [](const CaseSpec& c) { return c.environment.planet.gm_m3_s2; }},
+      {sphere, "planet.ground_altitude",
+       [](const CaseSpec& c) { return c.environment.planet.ground_altitude_m; }},
+      {sphere, "stop.ground_impact", [](const CaseSpec& c) { return double(c.stops.size()); }},
+      {turbulent, "turbulence.sample_interval",
+       [](const CaseSpec& c) { return c.environment.turbulence.sample_interval_s; }},
+      {turbulent, "turbulence.seed",
+       [](const CaseSpec& c) { return double(c.environment.turbulence.seed); }},
+      {f16, "vehicle.cg_percent_mac",
+       [&](const CaseSpec& c) { return f16_config(c).cg_percent_mac; }},
+      {f16, "vehicle.stability_augmentation",
+       [&](const CaseSpec& c) { return double(f16_config(c).sas_on); }},
+      {f16, "vehicle.autopilot",
+       [&](const CaseSpec& c) { return double(f16_config(c).autopilot_on); }},
+      {f16, "vehicle.circle", [&](const CaseSpec& c) { return double(f16_config(c).circle_pole); }},
+      {f16, "vehicle.base_course_command",
+       [&](const CaseSpec& c) { return f16_config(c).base_course_command_rad; }},
+      {f16, "vehicle.lateral_offset",
+       [&](const CaseSpec& c) { return f16_config(c).lateral_offset_m; }},
+      {f16, "vehicle.lateral_deviation",
+       [&](const CaseSpec& c) { return double(f16_config(c).cross_track_state); }},
+      {f16, "vehicle.controller_rates",
+       [&](const CaseSpec& c) { return double(int(f16_config(c).controller_rates)); }},
+      {f16, "vehicle.aero_rates",
+       [&](const CaseSpec& c) { return double(int(f16_config(c).aero_rates)); }},
+      {f16, "vehicle.lqr_reference",
+       [&](const CaseSpec& c) { return double(int(f16_config(c).lqr_reference)); }},
+      {f16, "trim.tolerance",
+       [](const CaseSpec& c) { return std::get<F16Spec>(c.vehicle).trim->tolerance; }},
+      {f16, "trim.max_iterations",
+       [](const CaseSpec& c) { return double(std::get<F16Spec>(c.vehicle).trim->max_iterations); }},
+  };
+  for (const auto& [path, name, read] : checks) {
+    SCOPED_TRACE(name);
+    const auto dot = name.find('.');
+    const KeySchema* k = nullptr;
+    for (const KeySchema& key : case_keys()) {
+      if (key.section == name.substr(0, dot) && key.key == name.substr(dot + 1)) k = &key;
+    }
+    ASSERT_NE(k, nullptr);
+    // The default as written in the table, without a trailing unit word or remark ("0.1 s",
+    // "0 (no limit)"); a quantity is written in its SI unit.
+    std::string value(k->default_value);
+    if (k->kind != ValueKind::numbers) value = value.substr(0, value.find(' '));
+    std::string key = name;
+    if (k->dimension != Dimension::none) {
+      for (const auto& u : unit_suffixes(k->dimension)) {
+        if (u.si == 1.0) {
+          key += std::string("_") + u.suffix;
+          break;
+        }
+      }
+    }
+    const double absent = read(parse_case(path));
+    const double given = read(parse_case(path, {{key, value}}));
+    EXPECT_EQ(absent, given) << key << " = " << value;
+  }
 }
 
 TEST(CaseSchema, AnOverrideIsCheckedAsTheFilesOwnValues) {
