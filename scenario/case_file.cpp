@@ -6,7 +6,6 @@
 #include <fstream>
 #include <set>
 #include <sstream>
-#include <tuple>
 #include <utility>
 
 #include "core/units.hpp"
@@ -34,12 +33,9 @@ bool valid_identifier(std::string_view s) {
   return true;
 }
 
-struct UnitSuffix {
-  const char* suffix;
-  double si;
-};
+}  // namespace
 
-std::vector<UnitSuffix> suffixes(Dimension d) {
+std::vector<UnitSuffix> unit_suffixes(Dimension d) {
   switch (d) {
     case Dimension::length:
       return {{"ft", units::ft}, {"m", 1.0}, {"km", 1000.0}, {"nmi", units::nmi}};
@@ -66,8 +62,6 @@ std::vector<UnitSuffix> suffixes(Dimension d) {
   }
   return {};
 }
-
-}  // namespace
 
 std::optional<double> parse_number(std::string_view s) {
   s = trim(s);
@@ -101,19 +95,48 @@ CaseFile CaseFile::load(const std::string& path) {
 
 namespace {
 
-// "[kind]" or "[kind name]" -> (kind, name); `err` throws naming the line.
-template <class Err>
-std::pair<std::string, std::string> section_header(std::string_view line, const Err& err) {
+// The line without its comment (from '#' or ';' anywhere) and surrounding blanks.
+std::string_view content_of(std::string_view line) {
+  const auto hash = line.find_first_of("#;");
+  if (hash != std::string_view::npos) line = line.substr(0, hash);
+  return trim(line);
+}
+
+struct Header {
+  std::string kind;
+  std::string name;
+  std::string inner;  // as written between the brackets, for messages
+};
+
+// "[kind]" or "[kind name]"; `err` throws.
+template <class Fail>
+Header read_header(std::string_view line, const Fail& err) {
   if (line.back() != ']') err("section header without a closing ']'");
-  std::string_view inner = trim(line.substr(1, line.size() - 2));
+  const std::string_view inner = trim(line.substr(1, line.size() - 2));
   const auto space = inner.find_first_of(" \t");
-  std::string_view kind = inner.substr(0, space);
-  std::string_view name =
+  const std::string_view kind = inner.substr(0, space);
+  const std::string_view name =
       space == std::string_view::npos ? std::string_view{} : trim(inner.substr(space));
   if (!valid_identifier(kind) || (!name.empty() && !valid_identifier(name))) {
     err("bad section name \"" + std::string(inner) + "\"");
   }
-  return {std::string(kind), std::string(name)};
+  return Header{std::string(kind), std::string(name), std::string(inner)};
+}
+
+// "key = value" inside a section; `err` throws.
+template <class Fail>
+std::pair<std::string_view, std::string_view> read_key_value(std::string_view line, bool in_section,
+                                                             const Fail& err) {
+  const auto eq = line.find('=');
+  if (eq == std::string_view::npos) {
+    err("expected 'key = value', got \"" + std::string(line) + "\"");
+  }
+  const std::string_view key = trim(line.substr(0, eq));
+  const std::string_view value = trim(line.substr(eq + 1));
+  if (!valid_identifier(key)) err("bad key \"" + std::string(key) + "\"");
+  if (!in_section) err(std::string(key) + ": key outside any [section]");
+  if (value.empty()) err(std::string(key) + ": empty value");
+  return {key, value};
 }
 
 }  // namespace
@@ -129,34 +152,27 @@ CaseFile CaseFile::parse(const std::string& text, const std::string& path) {
   while (pos <= text.size()) {
     std::size_t end = text.find('\n', pos);
     if (end == std::string::npos) end = text.size();
-    std::string_view line(text.data() + pos, end - pos);
+    const std::string_view raw(text.data() + pos, end - pos);
     pos = end + 1;
     ++line_no;
     const auto err = [&](const std::string& m) {
       throw CaseError(path + ":" + std::to_string(line_no) + ": " + m);
     };
-    if (line.find('\0') != std::string_view::npos) err("binary data in a case file");
-    // A comment starts at '#' or ';' anywhere on the line.
-    line = trim(line.substr(0, line.find_first_of("#;")));
+    if (raw.find('\0') != std::string_view::npos) err("binary data in a case file");
+    const std::string_view line = content_of(raw);
     if (line.empty()) continue;
     if (line.front() == '[') {
-      std::tie(section, section_name) = section_header(line, err);
+      Header h = read_header(line, err);
       // A set, not a scan of sections_: a 1 MiB file of 115,000 headers took 16 s.
-      if (!seen_sections.emplace(section, section_name).second) {
-        err("section [" + std::string(trim(line.substr(1, line.size() - 2))) + "] appears twice");
+      if (!seen_sections.emplace(h.kind, h.name).second) {
+        err("section [" + h.inner + "] appears twice");
       }
-      cf.sections_.emplace_back(section, section_name);
+      section = std::move(h.kind);
+      section_name = std::move(h.name);
+      cf.sections_.push_back(CaseSection{section, section_name, line_no});
       continue;
     }
-    const auto eq = line.find('=');
-    if (eq == std::string_view::npos) {
-      err("expected 'key = value', got \"" + std::string(line) + "\"");
-    }
-    std::string_view key = trim(line.substr(0, eq));
-    std::string_view value = trim(line.substr(eq + 1));
-    if (!valid_identifier(key)) err("bad key \"" + std::string(key) + "\"");
-    if (section.empty()) err(std::string(key) + ": key outside any [section]");
-    if (value.empty()) err(std::string(key) + ": empty value");
+    const auto [key, value] = read_key_value(line, !section.empty(), err);
     cf.entries_.push_back(
         CaseEntry{section, section_name, std::string(key), std::string(value), line_no, false, {}});
   }
@@ -168,13 +184,19 @@ void CaseFile::fail(const CaseEntry& e, const std::string& message) const {
   throw CaseError(path_ + ":" + std::to_string(e.line) + ": " + e.key + ": " + message);
 }
 
+void CaseFile::fail(const CaseSection& s, const std::string& message) const {
+  const std::string header = "[" + s.section + (s.name.empty() ? "" : " " + s.name) + "]";
+  if (s.line == 0) throw CaseError(path_ + ": " + header + ": " + message);
+  throw CaseError(path_ + ":" + std::to_string(s.line) + ": " + header + ": " + message);
+}
+
 namespace {
 
 // The key without its unit suffix, if it has one of any dimension ("altitude_ft" -> "altitude").
 std::optional<std::string> quantity_base(const std::string& key) {
   std::size_t best = 0;
   for (auto d = static_cast<int>(Dimension::length); d < static_cast<int>(Dimension::none); ++d) {
-    for (const auto& u : suffixes(static_cast<Dimension>(d))) {
+    for (const auto& u : unit_suffixes(static_cast<Dimension>(d))) {
       const std::string tail = std::string("_") + u.suffix;
       if (key.size() > tail.size() && key.ends_with(tail)) best = std::max(best, tail.size());
     }
@@ -215,7 +237,7 @@ void CaseFile::set(const std::string& parameter, const std::string& value,
     if (e.section != section || e.section_name != name) return false;
     return e.key == key || (base && quantity_base(e.key) == base);
   });
-  if (!has_section(section, name)) sections_.emplace_back(section, name);
+  if (!has_section(section, name)) sections_.push_back(CaseSection{section, name, 0});
   entries_.push_back(CaseEntry{section, name, key, std::string(v), 0, false, origin});
 }
 
@@ -235,14 +257,14 @@ const CaseEntry* CaseFile::find(std::string_view section, std::string_view key,
 std::vector<std::string> CaseFile::section_names(std::string_view section) const {
   std::vector<std::string> names;
   for (const auto& s : sections_) {
-    if (s.first == section) names.push_back(s.second);
+    if (s.section == section) names.push_back(s.name);
   }
   return names;
 }
 
 bool CaseFile::has_section(std::string_view section, std::string_view name) const {
   for (const auto& s : sections_) {
-    if (s.first == section && s.second == name) return true;
+    if (s.section == section && s.name == name) return true;
   }
   return false;
 }
@@ -280,7 +302,7 @@ std::optional<std::vector<double>> CaseFile::quantity_list(std::string_view sect
                                                            std::string_view section_name) const {
   const CaseEntry* hit = nullptr;
   double factor = 1.0;
-  for (const auto& u : suffixes(dim)) {
+  for (const auto& u : unit_suffixes(dim)) {
     std::string key(base);
     if (*u.suffix) key += std::string("_") + u.suffix;
     if (const CaseEntry* e = find(section, key, section_name)) {
@@ -317,7 +339,7 @@ double CaseFile::required_quantity(std::string_view section, std::string_view ba
   auto v = quantity(section, base, dim, section_name);
   if (!v) {
     std::string units;
-    for (const auto& u : suffixes(dim)) {
+    for (const auto& u : unit_suffixes(dim)) {
       units += (units.empty() ? "" : " or ") + std::string(base) + "_" + u.suffix;
     }
     throw CaseError(path_ + ": [" + std::string(section) + "]: missing required key " + units);
