@@ -141,6 +141,9 @@ CaseFile CaseFile::parse(const std::string& text, const std::string& path) {
       cf.sections_.emplace_back(section, section_name);
       continue;
     }
+    // Monte Carlo's sections have a syntax of their own ("A B = RHO") and are read by
+    // montecarlo/dispersion.cpp; a single run ignores them.
+    if (section == "dispersion" || section == "correlation") continue;
     const auto eq = line.find('=');
     if (eq == std::string_view::npos)
       err("expected 'key = value', got \"" + std::string(line) + "\"");

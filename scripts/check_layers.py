@@ -6,7 +6,7 @@ Layers, lowest first (docs/architecture.md):
   1 models/
   2 solvers/
   3 simulator/
-  4 scenario/, studies/, validation/, views/
+  4 scenario/, studies/, validation/, views/, montecarlo/
   5 apps/ (executables)
 An include of "X/..." from a file in layer L is an error when X is in a layer above L. Tests
 (any tests/ folder), bench/ and fuzz/ may include anything and are not checked.
@@ -28,6 +28,7 @@ LAYERS = [
     ("studies/", 4),
     ("validation/", 4),
     ("views/", 4),
+    ("montecarlo/", 4),
     ("apps/", 5),
 ]
 UNCHECKED = ("tests/", "bench/", "fuzz/", "build")

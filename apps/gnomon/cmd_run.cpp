@@ -2,8 +2,10 @@
 #include <iostream>
 
 #include "apps/gnomon/commands.hpp"
+#include "apps/gnomon/mc_support.hpp"
 #include "apps/gnomon/run_support.hpp"
 #include "apps/gnomon/solver_options.hpp"
+#include "montecarlo/random.hpp"
 #include "simulator/output_columns.hpp"
 #include "simulator/output_file.hpp"
 
@@ -19,6 +21,10 @@ int cmd_run(const std::vector<std::string>& args) {
       "stats", "print solver statistics as JSON")("events", po::value<std::string>(),
                                                   "write the event log to this file")("quiet,q",
                                                                                       "no summary");
+  desc.add_options()("mc-run", po::value<unsigned long long>(),
+                     "run K of a Monte Carlo batch alone (see gnomon mc)")(
+      "mc-seed", po::value<unsigned long long>(), "that batch's --seed (default 1)")(
+      "dispersions", po::value<std::string>(), "that batch's --dispersions FILE");
   add_solver_options(desc);
   add_view_options(desc);
   po::variables_map vm;
@@ -48,9 +54,27 @@ int cmd_run(const std::vector<std::string>& args) {
   }
   simulator::Scenario c;
   ViewOptions view_options;
+  std::string mc_note;
   try {
     view_options = read_view_options(vm);
-    c = with_solver_options(vm, load_case_with_overrides(vm, vm["case"].as<std::string>()));
+    if (vm.count("mc-run")) {
+      // The scenario exactly as `gnomon mc` builds run K: same sample, same override path.
+      const std::string case_path = runner::resolve_case_path(vm["case"].as<std::string>());
+      const montecarlo::DispersionSpec spec = load_batch_dispersions(vm, case_path);
+      const auto k = vm["mc-run"].as<unsigned long long>();
+      const auto seed = vm.count("mc-seed") ? vm["mc-seed"].as<unsigned long long>() : 1ULL;
+      const auto values = montecarlo::sample(spec, montecarlo::run_seed(seed, k), k);
+      c = scenario_factory(vm, case_path)(k == 0 ? std::vector<runner::Override>{}
+                                                 : montecarlo::as_overrides(spec, values));
+      mc_note = "mc: run " + std::to_string(k) + " of seed " + std::to_string(seed) + ":";
+      for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
+        mc_note += " " + spec.parameters[i].parameter + " = " + montecarlo::exact_text(values[i]);
+      }
+    } else if (vm.count("mc-seed") || vm.count("dispersions")) {
+      throw std::invalid_argument("--mc-seed and --dispersions need --mc-run K");
+    } else {
+      c = with_solver_options(vm, load_case_with_overrides(vm, vm["case"].as<std::string>()));
+    }
   } catch (const std::exception& e) {
     std::cerr << "gnomon run: " << e.what() << "\n";
     return 2;
@@ -129,6 +153,7 @@ int cmd_run(const std::vector<std::string>& args) {
       for (const auto& n : trim_notes(*c.trim)) std::cout << "  " << n << "\n";
     }
     for (const auto& n : c.notes) std::cout << "  " << n << "\n";
+    if (!mc_note.empty()) std::cout << "  " << mc_note << "\n";
   }
   if (vm.count("stats")) print_stats_json(std::cout, c, summary);
   return 0;

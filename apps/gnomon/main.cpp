@@ -18,6 +18,7 @@ commands:
   converge CASE   convergence study over fixed steps or tolerances (table, CSV, plot)
   bench           wall time, work and accuracy of cases x solvers x tolerances
   trim CASE       trim the F-16 for level flight at the case's initial point
+  mc CASE --runs N   Monte Carlo batch under dispersions (HDF5 and CSV summary)
   dml SUBCOMMAND  check, evaluate or describe DAVE-ML model files
   help            this text
 
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
     if (cmd == "list") return gnomon::cli::cmd_list(args);
     if (cmd == "dml") return gnomon::cli::cmd_dml(args);
     if (cmd == "trim") return gnomon::cli::cmd_trim(args);
+    if (cmd == "mc") return gnomon::cli::cmd_mc(args);
     std::cerr << "gnomon: unknown command \"" << cmd << "\" (see gnomon --help)\n";
     return 2;
   } catch (const std::exception& e) {

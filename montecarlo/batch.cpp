@@ -1,0 +1,149 @@
+#include "montecarlo/batch.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+#include "montecarlo/random.hpp"
+#include "scenario/case_file.hpp"
+#include "simulator/output_columns.hpp"
+#include "simulator/run.hpp"
+#include "solvers/integrator.hpp"
+
+namespace gnomon::montecarlo {
+
+BatchLayout make_layout(const simulator::Scenario& nominal, const DispersionSpec& spec) {
+  BatchLayout layout;
+  for (const auto& d : spec.parameters) layout.input_names.push_back(d.parameter);
+  layout.output_names =
+      runner::column_names(runner::UnitSystem::nasa, nominal.vehicle->extra_column_names());
+  std::vector<std::string> events;
+  const auto add = [&](const std::string& name) {
+    if (std::find(events.begin(), events.end(), name) == events.end()) events.push_back(name);
+  };
+  for (const auto& e : nominal.time_events) add(e.name);
+  for (const auto& e : nominal.vehicle->vehicle_events()) add(e.name);
+  if (!nominal.stops.empty()) add("stop");
+  for (const auto& e : events) layout.event_names.push_back("event." + e + ".fired_at_s");
+  return layout;
+}
+
+RunRecord run_one(const DispersionSpec& spec, const BatchLayout& layout,
+                  const ScenarioFactory& factory, const BatchSettings& settings, std::uint64_t k) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  RunRecord r;
+  r.run = k;
+  r.seed = run_seed(settings.seed, k);
+  r.inputs = sample(spec, r.seed, k);
+  r.outputs.assign(layout.output_names.size(), kNaN);
+  r.event_times.assign(layout.event_names.size(), kNaN);
+  const auto start = std::chrono::steady_clock::now();
+  const std::size_t width = layout.output_names.size();
+  std::vector<double> last(width, kNaN);
+  bool built = false;
+  try {
+    const simulator::Scenario sc =
+        factory(k == 0 ? std::vector<runner::Override>{} : as_overrides(spec, r.inputs));
+    built = true;
+    if (simulator::num_output_columns(*sc.vehicle) != width) {
+      throw std::runtime_error("the dispersed scenario has other output columns than the nominal");
+    }
+    // No rows are kept unless asked for: a batch run's cost is the integration alone.
+    const simulator::RunSummary s = simulator::run(sc, [&](std::span<const double> row) {
+      for (std::size_t i = 0; i < width; ++i) {
+        last[i] = row[i] * runner::to_output_units(i, runner::UnitSystem::nasa);
+      }
+      if (settings.keep_trajectories)
+        r.trajectory.insert(r.trajectory.end(), last.begin(), last.end());
+    });
+    r.status = "ok";
+    r.outputs = last;
+    r.steps = s.result.stats.steps;
+    r.rhs_evals = s.result.stats.rhs_evals;
+    for (const auto& entry : s.result.log) {
+      const std::string field = "event." + entry.name + ".fired_at_s";
+      for (std::size_t i = 0; i < layout.event_names.size(); ++i) {
+        if (layout.event_names[i] == field && std::isnan(r.event_times[i])) {
+          r.event_times[i] = entry.t;
+        }
+      }
+    }
+  } catch (const runner::CaseError& e) {
+    const std::string m = e.what();
+    r.status = m.find(": [trim]: ") != std::string::npos ? "trim_failed" : "input_rejected";
+    r.message = m;
+  } catch (const solvers::SolverError& e) {
+    r.status = "solver_failed";
+    r.message = e.what();
+  } catch (const std::exception& e) {
+    r.status = built ? "failed" : "input_rejected";
+    r.message = e.what();
+  }
+  if (!ok(r)) r.trajectory.clear();
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+void run_batch(const DispersionSpec& spec, const BatchLayout& layout,
+               const ScenarioFactory& factory, const BatchSettings& settings,
+               const std::vector<std::uint64_t>& todo, unsigned threads,
+               const std::function<void(std::vector<RunRecord>&&)>& consume) {
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::mutex m;
+  std::condition_variable cv;
+  std::vector<RunRecord> done;
+  std::exception_ptr worker_error;
+  const auto work = [&] {
+    try {
+      for (;;) {
+        if (stop.load()) return;
+        const std::size_t i = next.fetch_add(1);
+        if (i >= todo.size()) return;
+        RunRecord r = run_one(spec, layout, factory, settings, todo[i]);
+        {
+          const std::lock_guard lock(m);
+          done.push_back(std::move(r));
+        }
+        cv.notify_one();
+      }
+    } catch (...) {
+      const std::lock_guard lock(m);
+      if (!worker_error) worker_error = std::current_exception();
+      stop = true;
+      cv.notify_one();
+    }
+  };
+  threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(todo.size())));
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
+  std::exception_ptr consumer_error;
+  std::size_t consumed = 0;
+  while (consumed < todo.size()) {
+    std::vector<RunRecord> batch;
+    {
+      std::unique_lock lock(m);
+      cv.wait(lock, [&] { return !done.empty() || worker_error; });
+      if (worker_error && done.empty()) break;
+      batch.swap(done);
+    }
+    consumed += batch.size();
+    try {
+      consume(std::move(batch));
+    } catch (...) {
+      consumer_error = std::current_exception();
+      stop = true;
+      break;
+    }
+  }
+  for (auto& t : pool) t.join();
+  if (consumer_error) std::rethrow_exception(consumer_error);
+  if (worker_error) std::rethrow_exception(worker_error);
+}
+
+}  // namespace gnomon::montecarlo

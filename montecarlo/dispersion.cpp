@@ -1,0 +1,300 @@
+#include "montecarlo/dispersion.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "montecarlo/random.hpp"
+
+namespace gnomon::montecarlo {
+namespace {
+
+using runner::CaseError;
+
+std::string_view trim(std::string_view s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string_view::npos) return {};
+  const auto e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+
+std::vector<std::string> words(std::string_view s) {
+  std::vector<std::string> out;
+  std::istringstream ss{std::string(s)};
+  std::string w;
+  while (ss >> w) out.push_back(w);
+  return out;
+}
+
+// SECTION.KEY or event.NAME.KEY -> (section, name, key); false if malformed.
+bool split_parameter(const std::string& p, std::string& section, std::string& name,
+                     std::string& key) {
+  const auto dot = p.find('.');
+  if (dot == std::string::npos || dot == 0 || dot + 1 == p.size()) return false;
+  section = p.substr(0, dot);
+  key = p.substr(dot + 1);
+  name.clear();
+  if (section == "event") {
+    const auto last = key.rfind('.');
+    if (last == std::string::npos || last == 0 || last + 1 == key.size()) return false;
+    name = key.substr(0, last);
+    key = key.substr(last + 1);
+  }
+  return key.find('.') == std::string::npos;
+}
+
+const char* distribution_name(Distribution d) {
+  switch (d) {
+    case Distribution::normal:
+      return "normal";
+    case Distribution::uniform:
+      return "uniform";
+    case Distribution::truncnormal:
+      return "truncnormal";
+  }
+  return "?";
+}
+
+}  // namespace
+
+std::string exact_text(double x) {
+  char buf[40];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+std::string DispersionSpec::canonical() const {
+  std::string out = "[dispersion]\n";
+  for (const auto& d : parameters) {
+    out += d.parameter + " = " + distribution_name(d.distribution);
+    if (d.distribution != Distribution::uniform) out += " " + exact_text(d.sigma);
+    if (d.distribution != Distribution::normal) {
+      out += " " + exact_text(d.low) + " " + exact_text(d.high);
+    }
+    out += "\n";
+  }
+  std::string corr;
+  for (Eigen::Index i = 0; i < correlation.rows(); ++i) {
+    for (Eigen::Index j = i + 1; j < correlation.cols(); ++j) {
+      if (correlation(i, j) == 0.0) continue;
+      corr += parameters[static_cast<std::size_t>(i)].parameter + " " +
+              parameters[static_cast<std::size_t>(j)].parameter + " = " +
+              exact_text(correlation(i, j)) + "\n";
+    }
+  }
+  if (!corr.empty()) out += "[correlation]\n" + corr;
+  return out;
+}
+
+DispersionSpec parse_dispersions(const std::string& text, const std::string& path,
+                                 bool other_sections_allowed) {
+  DispersionSpec spec;
+  spec.source = path;
+  struct Pair {
+    std::string a, b;
+    double rho;
+    int line;
+  };
+  std::vector<Pair> pairs;
+  std::string section;
+  int line_no = 0;
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    std::string_view line(text.data() + pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    const auto fail = [&](const std::string& m) {
+      throw CaseError(path + ":" + std::to_string(line_no) + ": " + m);
+    };
+    const auto hash = line.find_first_of("#;");
+    if (hash != std::string_view::npos) line = line.substr(0, hash);
+    line = trim(line);
+    if (line.empty()) continue;
+    if (line.front() == '[') {
+      if (line.back() != ']') fail("section header without a closing ']'");
+      section = std::string(trim(line.substr(1, line.size() - 2)));
+      if (!other_sections_allowed && section != "dispersion" && section != "correlation") {
+        fail("[" + section + "]: a dispersion file has only [dispersion] and [correlation]");
+      }
+      continue;
+    }
+    if (section != "dispersion" && section != "correlation") {
+      if (!other_sections_allowed) fail("entry outside [dispersion] or [correlation]");
+      continue;
+    }
+    const auto eq = line.find('=');
+    if (eq == std::string_view::npos) fail("expected 'PARAMETER = DISTRIBUTION ...'");
+    const auto lhs = words(line.substr(0, eq));
+    const auto rhs = words(line.substr(eq + 1));
+    if (section == "correlation") {
+      if (lhs.size() != 2 || rhs.size() != 1) {
+        fail("expected 'PARAMETER_A PARAMETER_B = RHO'");
+      }
+      const auto rho = runner::parse_number(rhs[0]);
+      if (!rho || std::abs(*rho) > 1.0) {
+        fail(lhs[0] + " " + lhs[1] + ": \"" + rhs[0] + "\" is not a correlation in [-1, 1]");
+      }
+      if (lhs[0] == lhs[1]) fail(lhs[0] + ": a parameter's correlation with itself is 1");
+      pairs.push_back(Pair{lhs[0], lhs[1], *rho, line_no});
+      continue;
+    }
+    if (lhs.size() != 1 || rhs.empty()) fail("expected 'PARAMETER = DISTRIBUTION ...'");
+    Dispersion d;
+    d.parameter = lhs[0];
+    d.line = line_no;
+    std::string s, n, k;
+    if (!split_parameter(d.parameter, s, n, k)) {
+      fail(d.parameter + ": not a parameter name SECTION.KEY (for example initial.altitude_ft)");
+    }
+    for (const auto& other : spec.parameters) {
+      if (other.parameter == d.parameter) {
+        fail(d.parameter + ": given twice (first on line " + std::to_string(other.line) + ")");
+      }
+    }
+    std::vector<double> x;
+    for (std::size_t i = 1; i < rhs.size(); ++i) {
+      const auto v = runner::parse_number(rhs[i]);
+      if (!v) fail(d.parameter + ": \"" + rhs[i] + "\" is not a finite number");
+      x.push_back(*v);
+    }
+    const auto need = [&](std::size_t count, const char* usage) {
+      if (x.size() != count) fail(d.parameter + ": expected '" + usage + "'");
+    };
+    if (rhs[0] == "normal") {
+      need(1, "normal SIGMA");
+      d.distribution = Distribution::normal;
+      d.sigma = x[0];
+    } else if (rhs[0] == "uniform") {
+      need(2, "uniform LOW HIGH");
+      d.distribution = Distribution::uniform;
+      d.low = x[0];
+      d.high = x[1];
+    } else if (rhs[0] == "truncnormal") {
+      need(3, "truncnormal SIGMA LOW HIGH");
+      d.distribution = Distribution::truncnormal;
+      d.sigma = x[0];
+      d.low = x[1];
+      d.high = x[2];
+    } else {
+      fail(d.parameter + ": \"" + rhs[0] + "\" is not normal, uniform or truncnormal");
+    }
+    if (d.distribution != Distribution::uniform && !(d.sigma > 0.0)) {
+      fail(d.parameter + ": SIGMA must be positive");
+    }
+    if (d.distribution != Distribution::normal && !(d.low < d.high)) {
+      fail(d.parameter + ": LOW must be below HIGH");
+    }
+    spec.parameters.push_back(d);
+  }
+  const auto n = static_cast<Eigen::Index>(spec.parameters.size());
+  spec.correlation = Eigen::MatrixXd::Identity(n, n);
+  const auto index_of = [&](const Pair& p, const std::string& name) {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (spec.parameters[static_cast<std::size_t>(i)].parameter == name) return i;
+    }
+    throw CaseError(path + ":" + std::to_string(p.line) + ": " + name +
+                    ": not a parameter of [dispersion]");
+  };
+  std::vector<std::pair<Eigen::Index, Eigen::Index>> seen;
+  for (const Pair& p : pairs) {
+    Eigen::Index i = index_of(p, p.a), j = index_of(p, p.b);
+    if (i > j) std::swap(i, j);
+    if (std::find(seen.begin(), seen.end(), std::make_pair(i, j)) != seen.end()) {
+      throw CaseError(path + ":" + std::to_string(p.line) + ": " + p.a + " " + p.b +
+                      ": correlation given twice");
+    }
+    seen.emplace_back(i, j);
+    spec.correlation(i, j) = spec.correlation(j, i) = p.rho;
+  }
+  const Eigen::LLT<Eigen::MatrixXd> llt(spec.correlation);
+  if (llt.info() != Eigen::Success) {
+    throw CaseError(path + ": [correlation]: the correlation matrix is not positive definite");
+  }
+  spec.cholesky = llt.matrixL();
+  return spec;
+}
+
+DispersionSpec load_dispersions(const std::string& path, bool other_sections_allowed) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CaseError(path + ": cannot open the dispersion file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (ss.str().size() > (1u << 20)) throw CaseError(path + ": too large for a dispersion file");
+  return parse_dispersions(ss.str(), path, other_sections_allowed);
+}
+
+void resolve_nominals(DispersionSpec& spec, const std::string& case_path,
+                      const std::vector<runner::Override>& overrides) {
+  runner::CaseFile cf = runner::CaseFile::load(case_path);
+  for (const auto& o : overrides) cf.set(o.parameter, o.value, o.parameter + " = " + o.value);
+  for (Dispersion& d : spec.parameters) {
+    const auto fail = [&](const std::string& m) {
+      throw CaseError(spec.source + ":" + std::to_string(d.line) + ": " + d.parameter + ": " + m);
+    };
+    std::string section, name, key;
+    split_parameter(d.parameter, section, name, key);
+    const auto value = cf.text(section, key, name);
+    if (!value) {
+      fail("the case " + case_path +
+           " does not give this key, so it has no nominal value (give it in the case or with "
+           "--set, in this unit)");
+    }
+    const auto x = runner::parse_number(*value);
+    if (!x) {
+      fail("the case's value \"" + *value +
+           "\" is not one number (only scalar keys can be dispersed, not lists such as "
+           "initial.velocity_ned_ft_s)");
+    }
+    d.nominal = *x;
+    if (d.distribution == Distribution::truncnormal &&
+        !(d.low <= d.nominal && d.nominal <= d.high)) {
+      fail("the nominal value " + exact_text(d.nominal) + " is outside [LOW, HIGH]");
+    }
+  }
+}
+
+std::vector<double> sample(const DispersionSpec& spec, std::uint64_t seed, std::uint64_t run) {
+  const std::size_t n = spec.parameters.size();
+  std::vector<double> out(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = spec.parameters[i].nominal;
+  if (run == 0) return out;
+  Eigen::VectorXd e(static_cast<Eigen::Index>(n));
+  for (std::size_t i = 0; i < n; ++i) e[static_cast<Eigen::Index>(i)] = standard_normal(seed, i);
+  const Eigen::VectorXd z = spec.cholesky * e;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Dispersion& d = spec.parameters[i];
+    const double zi = z[static_cast<Eigen::Index>(i)];
+    switch (d.distribution) {
+      case Distribution::normal:
+        out[i] = d.nominal + d.sigma * zi;
+        break;
+      case Distribution::uniform:
+        out[i] = d.low + (d.high - d.low) * normal_cdf(zi);
+        break;
+      case Distribution::truncnormal: {
+        // Inverse transform on the truncated CDF, so a correlated draw keeps its rank.
+        const double a = normal_cdf((d.low - d.nominal) / d.sigma);
+        const double b = normal_cdf((d.high - d.nominal) / d.sigma);
+        const double p = std::clamp(a + (b - a) * normal_cdf(zi), 1e-300, 1.0 - 1e-16);
+        out[i] = std::clamp(d.nominal + d.sigma * normal_quantile(p), d.low, d.high);
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<runner::Override> as_overrides(const DispersionSpec& spec,
+                                           const std::vector<double>& values) {
+  std::vector<runner::Override> out;
+  for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
+    out.push_back(runner::Override{spec.parameters[i].parameter, exact_text(values[i])});
+  }
+  return out;
+}
+
+}  // namespace gnomon::montecarlo

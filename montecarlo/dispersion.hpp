@@ -1,0 +1,70 @@
+#pragma once
+// Dispersions of a Monte Carlo batch: which case-file parameters vary, how, and how they are
+// correlated. Read from a case file's [dispersion] and [correlation] sections or from a file of
+// its own in the same syntax (docs/montecarlo.md):
+//
+//   [dispersion]
+//   initial.altitude_ft = normal 100              # SIGMA, about the case's own value
+//   event.altitude_step.time_s = uniform 4 6      # LOW HIGH, absolute values
+//   vehicle.cg_percent_mac = truncnormal 1 23 27  # SIGMA LOW HIGH
+//   [correlation]
+//   initial.altitude_ft vehicle.cg_percent_mac = 0.3
+//
+// Values are in the unit of the parameter's name. Only scalar keys can vary.
+#include <Eigen/Dense>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "scenario/case_file.hpp"
+#include "scenario/case_spec.hpp"
+
+namespace gnomon::montecarlo {
+
+enum class Distribution { normal, uniform, truncnormal };
+
+struct Dispersion {
+  std::string parameter;  // SECTION.KEY or event.NAME.KEY, as in docs/architecture.md
+  Distribution distribution = Distribution::normal;
+  double sigma = 0.0;  // normal, truncnormal
+  double low = 0.0;    // uniform, truncnormal
+  double high = 0.0;
+  double nominal = 0.0;  // the case's value (after any --set)
+  int line = 0;
+};
+
+struct DispersionSpec {
+  std::string source;  // the file the spec was read from
+  std::vector<Dispersion> parameters;
+  // Correlation of the underlying standard normals (a Gaussian copula), and its Cholesky factor.
+  Eigen::MatrixXd correlation;
+  Eigen::MatrixXd cholesky;
+  // The spec in canonical form (one line per entry, exact_text numbers): recorded in the output and
+  // compared on --resume.
+  std::string canonical() const;
+};
+
+// Reads the [dispersion] and [correlation] sections of `text`. With `other_sections_allowed`
+// (a case file) other sections are left alone; otherwise (a --dispersions file) they are
+// errors. Throws runner::CaseError naming the file and line.
+DispersionSpec parse_dispersions(const std::string& text, const std::string& path,
+                                 bool other_sections_allowed);
+// The same for a file on disk.
+DispersionSpec load_dispersions(const std::string& path, bool other_sections_allowed);
+
+// Sets every parameter's nominal value from the case (with the --set overrides applied) and
+// checks it against its distribution. Throws runner::CaseError.
+void resolve_nominals(DispersionSpec& spec, const std::string& case_path,
+                      const std::vector<runner::Override>& overrides);
+
+// The sampled values of run k (run 0: the nominal values).
+std::vector<double> sample(const DispersionSpec& spec, std::uint64_t run_seed, std::uint64_t run);
+
+// The values as case-file overrides, in the shortest form that reads back to the same double.
+std::vector<runner::Override> as_overrides(const DispersionSpec& spec,
+                                           const std::vector<double>& values);
+
+// The shortest text that reads back to the same double (std::to_chars).
+std::string exact_text(double x);
+
+}  // namespace gnomon::montecarlo

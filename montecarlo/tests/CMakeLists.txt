@@ -1,0 +1,7 @@
+add_executable(dispersion_test dispersion_test.cpp)
+target_link_libraries(dispersion_test PRIVATE gnomon_montecarlo GTest::gtest_main)
+gtest_discover_tests(dispersion_test)
+
+add_executable(journal_test journal_test.cpp)
+target_link_libraries(journal_test PRIVATE gnomon_montecarlo GTest::gtest_main)
+gtest_discover_tests(journal_test)
