@@ -1,0 +1,7 @@
+# gnomon mc as a user meets it, read back with h5py: threads agree, run 0 is `gnomon run`,
+# --mc-run reproduces a row, samples have the requested moments, a killed batch resumes.
+add_test(NAME montecarlo.cli
+         COMMAND ${CMAKE_COMMAND} -E env GNOMON=$<TARGET_FILE:gnomon>
+                 /usr/bin/python3 -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_mc.py)
+set_tests_properties(montecarlo.cli PROPERTIES TIMEOUT 300)
