@@ -127,11 +127,12 @@ F16Spec read_f16(const CaseFile& cf, const eom::InitialCondition& initial) {
   return spec;
 }
 
-void build_f16(const CaseSpec& spec, const F16Spec& v, simulator::Scenario& sc) {
+void build_f16(const CaseSpec& spec, const F16Spec& v, simulator::Scenario& sc,
+               VehicleCache* cache) {
   const std::string& path = spec.path;
   std::shared_ptr<const models::F16> f16;
   try {
-    f16 = std::make_shared<const models::F16>(v.config);
+    f16 = cache ? cache->get<models::F16>(v.config) : std::make_shared<const models::F16>(v.config);
   } catch (const std::runtime_error& e) {
     // dml::LoadError is a runtime_error and already names the file and line.
     throw CaseError(path + ": [vehicle]: " + e.what());

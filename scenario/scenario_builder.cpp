@@ -84,7 +84,7 @@ std::vector<simulator::CommandEvent> resolve_events(const CaseSpec& spec,
 
 }  // namespace
 
-simulator::Scenario build_scenario(const CaseSpec& spec) {
+simulator::Scenario build_scenario(const CaseSpec& spec, VehicleCache* cache) {
   simulator::Scenario sc;
   sc.id = spec.id;
   sc.title = spec.title;
@@ -95,7 +95,7 @@ simulator::Scenario build_scenario(const CaseSpec& spec) {
   sc.environment = spec.environment;
   sc.initial = spec.initial;
   sc.solver = spec.solver;
-  build_vehicle(spec, sc);
+  build_vehicle(spec, sc, cache);
   sc.time_events = resolve_events(spec, *sc.vehicle);
   sc.stops = resolve_stops(spec, *sc.vehicle);
   sc.notes = spec.notes;

@@ -6,11 +6,13 @@
 #include <vector>
 
 #include "scenario/case_spec.hpp"
+#include "scenario/vehicle_cache.hpp"
 #include "simulator/scenario.hpp"
 
 namespace gnomon::runner {
 
-simulator::Scenario build_scenario(const CaseSpec& spec);
+// With a cache, a vehicle whose configuration was loaded before is shared, not loaded again.
+simulator::Scenario build_scenario(const CaseSpec& spec, VehicleCache* cache = nullptr);
 
 // parse_case then build_scenario.
 simulator::Scenario load_case(const std::string& id_or_path);

@@ -35,10 +35,12 @@ TwoStageSpec read_twostage(const CaseFile& cf, const std::string& id) {
   return TwoStageSpec{cfg};
 }
 
-void build_twostage(const CaseSpec& spec, const TwoStageSpec& v, simulator::Scenario& sc) {
+void build_twostage(const CaseSpec& spec, const TwoStageSpec& v, simulator::Scenario& sc,
+                    VehicleCache* cache) {
   std::shared_ptr<const models::TwoStageRocket> rocket;
   try {
-    rocket = std::make_shared<const models::TwoStageRocket>(v.config);
+    rocket = cache ? cache->get<models::TwoStageRocket>(v.config)
+                   : std::make_shared<const models::TwoStageRocket>(v.config);
   } catch (const std::runtime_error& e) {
     throw CaseError(spec.path + ": [vehicle]: " + e.what());
   }

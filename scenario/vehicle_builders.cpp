@@ -65,10 +65,12 @@ DmlBodySpec read_dml_body(const CaseFile& cf, const std::string& id) {
   return DmlBodySpec{cfg};
 }
 
-void build_dml_body(const CaseSpec& spec, const DmlBodySpec& v, simulator::Scenario& sc) {
+void build_dml_body(const CaseSpec& spec, const DmlBodySpec& v, simulator::Scenario& sc,
+                    VehicleCache* cache) {
   std::shared_ptr<const models::DmlBody> body;
   try {
-    body = std::make_shared<const models::DmlBody>(v.config);
+    body = cache ? cache->get<models::DmlBody>(v.config)
+                 : std::make_shared<const models::DmlBody>(v.config);
   } catch (const std::runtime_error& e) {
     // dml::LoadError is a runtime_error and already names the file and line.
     throw CaseError(spec.path + ": [vehicle]: " + e.what());
@@ -89,16 +91,16 @@ VehicleSpec read_vehicle(const CaseFile& cf, const std::string& id,
   throw CaseError(cf.path() + ": [vehicle]: no type");
 }
 
-void build_vehicle(const CaseSpec& spec, simulator::Scenario& sc) {
+void build_vehicle(const CaseSpec& spec, simulator::Scenario& sc, VehicleCache* cache) {
   std::visit(
       [&](const auto& v) {
         using V = std::decay_t<decltype(v)>;
         if constexpr (std::is_same_v<V, DmlBodySpec>) {
-          build_dml_body(spec, v, sc);
+          build_dml_body(spec, v, sc, cache);
         } else if constexpr (std::is_same_v<V, F16Spec>) {
-          build_f16(spec, v, sc);
+          build_f16(spec, v, sc, cache);
         } else {
-          build_twostage(spec, v, sc);
+          build_twostage(spec, v, sc, cache);
         }
       },
       spec.vehicle);

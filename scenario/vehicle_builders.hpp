@@ -10,6 +10,7 @@
 #include "models/vehicles/vehicle.hpp"
 #include "scenario/case_file.hpp"
 #include "scenario/case_spec.hpp"
+#include "scenario/vehicle_cache.hpp"
 #include "simulator/scenario.hpp"
 
 namespace gnomon::runner {
@@ -18,7 +19,7 @@ VehicleSpec read_vehicle(const CaseFile& cf, const std::string& id,
                          const eom::InitialCondition& initial);
 // Fills sc.vehicle and sc.vehicle_parameters (and, for a trimmed F-16, sc.initial's pitch and
 // sc.trim) from the spec.
-void build_vehicle(const CaseSpec& spec, simulator::Scenario& sc);
+void build_vehicle(const CaseSpec& spec, simulator::Scenario& sc, VehicleCache* cache = nullptr);
 
 // A DAVE-ML model path from a case file: absolute, relative to the case file, or a bundled
 // model under <data>/models/data/.
@@ -31,12 +32,15 @@ std::vector<std::pair<std::string, double>> read_overrides(const CaseFile& cf,
                                                            const std::string& model_path);
 
 DmlBodySpec read_dml_body(const CaseFile& cf, const std::string& id);
-void build_dml_body(const CaseSpec& spec, const DmlBodySpec& v, simulator::Scenario& sc);
+void build_dml_body(const CaseSpec& spec, const DmlBodySpec& v, simulator::Scenario& sc,
+                    VehicleCache* cache = nullptr);
 // f16_builder.cpp
 F16Spec read_f16(const CaseFile& cf, const eom::InitialCondition& initial);
-void build_f16(const CaseSpec& spec, const F16Spec& v, simulator::Scenario& sc);
+void build_f16(const CaseSpec& spec, const F16Spec& v, simulator::Scenario& sc,
+               VehicleCache* cache = nullptr);
 // twostage_builder.cpp
 TwoStageSpec read_twostage(const CaseFile& cf, const std::string& id);
-void build_twostage(const CaseSpec& spec, const TwoStageSpec& v, simulator::Scenario& sc);
+void build_twostage(const CaseSpec& spec, const TwoStageSpec& v, simulator::Scenario& sc,
+                    VehicleCache* cache = nullptr);
 
 }  // namespace gnomon::runner

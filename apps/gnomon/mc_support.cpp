@@ -29,10 +29,13 @@ montecarlo::DispersionSpec load_batch_dispersions(const po::variables_map& vm,
 montecarlo::ScenarioFactory scenario_factory(const po::variables_map& vm,
                                              const std::string& case_path) {
   const std::vector<runner::Override> base = read_overrides(vm);
-  return [&vm, case_path, base](const std::vector<runner::Override>& dispersed) {
+  // One cache for every run of the batch: the vehicle is loaded once unless a run disperses it.
+  auto cache = std::make_shared<runner::VehicleCache>();
+  return [&vm, case_path, base, cache](const std::vector<runner::Override>& dispersed) {
     std::vector<runner::Override> all = base;
     all.insert(all.end(), dispersed.begin(), dispersed.end());
-    return with_solver_options(vm, runner::build_scenario(runner::parse_case(case_path, all)));
+    return with_solver_options(
+        vm, runner::build_scenario(runner::parse_case(case_path, all), cache.get()));
   };
 }
 

@@ -21,6 +21,7 @@ struct DmlBodyConfig {
   // Constants set before evaluation, in the model's own units: (variable name or varID, value).
   std::vector<std::pair<std::string, double>> aero_overrides;
   std::vector<std::pair<std::string, double>> inertia_overrides;
+  bool operator==(const DmlBodyConfig&) const = default;
 };
 
 class DmlBody : public VehicleBase<DmlBody> {

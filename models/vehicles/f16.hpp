@@ -52,6 +52,7 @@ struct F16Config {
   LqrReference lqr_reference = LqrReference::trim;
   // Trim feed-forwards; empty: the control model's own initial values.
   std::optional<double> throttle_trim, long_stick_trim;
+  bool operator==(const F16Config&) const = default;
 };
 
 namespace f16 {

@@ -35,6 +35,7 @@ struct TwoStageConfig {
   // Constants set before evaluation, in the model's own units: (variable, value).
   std::vector<std::pair<std::string, double>> aero_overrides, prop_overrides, inertia_overrides;
   double coast_s = 96.79;  // stage-1 burnout to staging and stage-2 ignition
+  bool operator==(const TwoStageConfig&) const = default;
 };
 
 class TwoStageRocket : public VehicleBase<TwoStageRocket> {

@@ -22,3 +22,7 @@ find_package(Threads REQUIRED)
 add_executable(concurrent_runs_test concurrent_runs_test.cpp)
 target_link_libraries(concurrent_runs_test PRIVATE gnomon_scenario Threads::Threads GTest::gtest_main)
 gtest_discover_tests(concurrent_runs_test TEST_PREFIX runner.)
+
+add_executable(vehicle_cache_test vehicle_cache_test.cpp)
+target_link_libraries(vehicle_cache_test PRIVATE gnomon_scenario GTest::gtest_main)
+gtest_discover_tests(vehicle_cache_test TEST_PREFIX runner.)

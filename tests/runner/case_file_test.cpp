@@ -39,6 +39,18 @@ TEST(CaseFile, UnknownKeyNamesFileLineAndKey) {
   EXPECT_EQ(msg, "x.case:4: bogus: unknown key in [initial]");
 }
 
+TEST(CaseFile, MonteCarloSectionsAreLeftToTheMonteCarloReader) {
+  // "A B = RHO" is no key = value line; a single run reads neither section.
+  const auto msg = error_of(
+      "[dispersion]\ninitial.altitude_ft = normal 100\n[correlation]\na.b c.d = 0.5\n"
+      "[initial]\naltitude_ft = 1\nbogus = 2\n",
+      [](const CaseFile& cf) {
+        cf.quantity("initial", "altitude", Dimension::length);
+        cf.check_all_used();
+      });
+  EXPECT_EQ(msg, "x.case:7: bogus: unknown key in [initial]");
+}
+
 TEST(CaseFile, MissingRequiredKey) {
   const auto msg = error_of("[initial]\n", [](const CaseFile& cf) {
     cf.required_quantity("initial", "altitude", Dimension::length);
