@@ -15,4 +15,16 @@ target_include_directories(gnomon_montecarlo SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS}
 target_link_libraries(gnomon_montecarlo PUBLIC gnomon_scenario Threads::Threads
                       PRIVATE ${HDF5_C_LIBRARIES})
 
+# MPI is optional: without it `gnomon mc` runs on one machine's threads only.
+option(GNOMON_MPI "Spread gnomon mc over MPI ranks when MPI is found" ON)
+if(GNOMON_MPI)
+  find_package(MPI COMPONENTS C)
+endif()
+if(GNOMON_MPI AND MPI_C_FOUND)
+  target_sources(gnomon_montecarlo PRIVATE mpi_batch.cpp)
+  target_link_libraries(gnomon_montecarlo PUBLIC MPI::MPI_C)
+  target_compile_definitions(gnomon_montecarlo PUBLIC GNOMON_HAVE_MPI=1)
+  find_program(GNOMON_MPIRUN NAMES mpirun)
+endif()
+
 add_subdirectory(tests)

@@ -53,7 +53,9 @@ std::string framed(const std::string& payload) {
   return out;
 }
 
-std::string encode(const RunRecord& r) {
+}  // namespace
+
+std::string encode_record(const RunRecord& r) {
   std::string p;
   put(p, r.run);
   put(p, r.seed);
@@ -66,8 +68,10 @@ std::string encode(const RunRecord& r) {
   put(p, r.rhs_evals);
   put(p, r.wall_time_s);
   put_doubles(p, r.trajectory);
-  return framed(p);
+  return p;
 }
+
+namespace {
 
 // Reads the payload fields back; false on any inconsistency.
 class Reader {
@@ -100,13 +104,17 @@ class Reader {
   std::string_view s_;
 };
 
-bool decode(std::string_view payload, RunRecord& r) {
+}  // namespace
+
+bool decode_record(std::string_view payload, RunRecord& r) {
   Reader rd(payload);
   return rd.get(r.run) && rd.get(r.seed) && rd.get_string(r.status) && rd.get_string(r.message) &&
          rd.get_doubles(r.inputs) && rd.get_doubles(r.outputs) && rd.get_doubles(r.event_times) &&
          rd.get(r.steps) && rd.get(r.rhs_evals) && rd.get(r.wall_time_s) &&
          rd.get_doubles(r.trajectory) && rd.empty();
 }
+
+namespace {
 
 // The payload of the record at `pos`, advancing pos; false at a torn or corrupt record.
 bool next_record(const std::string& data, std::uint64_t& pos, std::string_view& payload) {
@@ -143,7 +151,7 @@ JournalContents read_journal(const std::string& path) {
   c.valid_bytes = pos;
   while (next_record(data, pos, payload)) {
     RunRecord r;
-    if (!decode(payload, r)) break;
+    if (!decode_record(payload, r)) break;
     c.runs.push_back(std::move(r));
     c.valid_bytes = pos;
   }
@@ -191,7 +199,7 @@ void Journal::write_all(const std::string& bytes) {
 
 void Journal::append(const std::vector<RunRecord>& runs) {
   std::string bytes;
-  for (const auto& r : runs) bytes += encode(r);
+  for (const auto& r : runs) bytes += framed(encode_record(r));
   write_all(bytes);
   if (::fdatasync(fd_) != 0) io_fail(path_, "sync");
 }

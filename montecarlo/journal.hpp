@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "montecarlo/run_record.hpp"
@@ -31,6 +32,11 @@ struct JournalContents {
 // Reads a journal; a torn or corrupt tail is left out (valid_bytes says where it ends). Throws
 // JournalError when the file is missing or its header is not a journal's.
 JournalContents read_journal(const std::string& path);
+
+// One record's payload, as journalled and as sent between MPI ranks; decode returns false for
+// a payload that is not one.
+std::string encode_record(const RunRecord& r);
+bool decode_record(std::string_view payload, RunRecord& r);
 
 class Journal {
  public:

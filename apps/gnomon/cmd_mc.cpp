@@ -15,6 +15,9 @@
 #include "apps/gnomon/mc_support.hpp"
 #include "apps/gnomon/solver_options.hpp"
 #include "montecarlo/journal.hpp"
+#ifdef GNOMON_HAVE_MPI
+#include "montecarlo/mpi_batch.hpp"
+#endif
 #include "montecarlo/random.hpp"
 #include "montecarlo/summary_files.hpp"
 #include "scenario/case_file.hpp"
@@ -74,6 +77,19 @@ class Progress {
   double last_ = -1.0;
 };
 
+#ifndef GNOMON_HAVE_MPI
+// Without MPI every process is a batch of its own.
+struct MpiSession {
+  bool active() const { return false; }
+  int rank() const { return 0; }
+  int size() const { return 1; }
+  int broadcast(int value) const { return value; }
+  [[noreturn]] void abort(int status) const { std::exit(status); }
+};
+#else
+using montecarlo::MpiSession;
+#endif
+
 }  // namespace
 
 int cmd_mc(const std::vector<std::string>& args) {
@@ -90,21 +106,23 @@ int cmd_mc(const std::vector<std::string>& args) {
       "resume", "continue the batch from its journal, computing only the missing runs")(
       "quiet,q", "no summary line");
   add_solver_options(desc);
+  // Under mpirun or srun: every rank checks the input alike, rank 0 alone speaks and writes.
+  const MpiSession mpi;
+  const bool root = mpi.rank() == 0;
+  const auto bad = [root](const std::string& m) {
+    if (root) std::cerr << "gnomon mc: " << m << "\n";
+    return 2;
+  };
   po::variables_map vm;
   try {
     vm = parse_command(args, desc, "case");
   } catch (const po::error& e) {
-    std::cerr << "gnomon mc: " << e.what() << "\n";
-    return 2;
+    return bad(e.what());
   }
   if (vm.count("help")) {
-    std::cout << desc;
+    if (root) std::cout << desc;
     return 0;
   }
-  const auto bad = [](const std::string& m) {
-    std::cerr << "gnomon mc: " << m << "\n";
-    return 2;
-  };
   if (!vm.count("case")) return bad("no CASE given (see gnomon list)");
   if (!vm.count("runs")) return bad("--runs N is required");
   const long long runs_arg = vm["runs"].as<long long>();
@@ -162,6 +180,18 @@ int cmd_mc(const std::vector<std::string>& args) {
                 << spec.canonical() << "case_text=\n"
                 << case_text;
 
+#ifdef GNOMON_HAVE_MPI
+  if (!root) {
+    // Rank 0 says whether its journal checks passed before any rank starts.
+    if (const int go = mpi.broadcast(0); go != 0) return go;
+    try {
+      montecarlo::run_batch_worker(mpi, spec, layout, factory, settings);
+    } catch (const std::exception&) {
+      mpi.abort(1);
+    }
+    return mpi.broadcast(0);
+  }
+#endif
   std::vector<bool> have(runs, false);
   std::optional<montecarlo::Journal> journal;
   std::size_t resumed = 0;
@@ -171,8 +201,9 @@ int cmd_mc(const std::vector<std::string>& args) {
     if (vm.count("resume")) {
       const montecarlo::JournalContents old = montecarlo::read_journal(journal_path);
       if (old.settings != settings_text.str()) {
-        return bad("--resume: " + journal_path + " was made with other settings (" +
-                   first_difference(old.settings, settings_text.str()) + " differs)");
+        return mpi.broadcast(bad("--resume: " + journal_path + " was made with other settings (" +
+                                 first_difference(old.settings, settings_text.str()) +
+                                 " differs)"));
       }
       for (const auto& r : old.runs) {
         if (r.run < runs && !have[r.run]) {
@@ -185,8 +216,9 @@ int cmd_mc(const std::vector<std::string>& args) {
       journal.emplace(montecarlo::Journal::create(journal_path, settings_text.str()));
     }
   } catch (const std::exception& e) {
-    return bad(e.what());
+    return mpi.broadcast(bad(e.what()));
   }
+  mpi.broadcast(0);
   std::vector<std::uint64_t> todo;
   for (std::uint64_t k = 0; k < runs; ++k) {
     if (!have[k]) todo.push_back(k);
@@ -195,16 +227,24 @@ int cmd_mc(const std::vector<std::string>& args) {
   std::size_t done = 0;
   const auto start = std::chrono::steady_clock::now();
   try {
-    montecarlo::run_batch(spec, layout, factory, settings, todo, threads,
-                          [&](std::vector<montecarlo::RunRecord>&& batch) {
-                            journal->append(batch);
-                            done += batch.size();
-                            progress.update(done);
-                          });
+    const auto consume = [&](std::vector<montecarlo::RunRecord>&& batch) {
+      journal->append(batch);
+      done += batch.size();
+      progress.update(done);
+    };
+#ifdef GNOMON_HAVE_MPI
+    if (mpi.active()) {
+      montecarlo::run_batch_root(mpi, spec, layout, factory, settings, todo, threads, consume);
+    } else {
+      montecarlo::run_batch(spec, layout, factory, settings, todo, threads, consume);
+    }
+#else
+    montecarlo::run_batch(spec, layout, factory, settings, todo, threads, consume);
+#endif
   } catch (const std::exception& e) {
     std::cerr << "gnomon mc: " << e.what() << "; the runs so far are kept in " << journal_path
               << " (rerun with --resume)\n";
-    return 1;
+    mpi.abort(1);
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -242,17 +282,18 @@ int cmd_mc(const std::vector<std::string>& args) {
     montecarlo::write_summary_csv(csv_path, layout, rows);
   } catch (const std::exception& e) {
     std::cerr << "gnomon mc: " << e.what() << "\n";
-    return 1;
+    return mpi.broadcast(1);
   }
   if (!vm.count("quiet")) {
     std::printf(
         "%s: %llu runs (%zu computed, %zu from the journal), %zu failed; %.3f s, %.0f runs/s on %u "
-        "threads\n",
+        "threads",
         nominal.id.c_str(), static_cast<unsigned long long>(runs), todo.size(), resumed, failed,
         wall, wall > 0 ? static_cast<double>(todo.size()) / wall : 0.0, threads);
-    std::printf("  wrote %s and %s\n", out.c_str(), csv_path.c_str());
+    if (mpi.active()) std::printf(" and %d more MPI ranks", mpi.size() - 1);
+    std::printf("\n  wrote %s and %s\n", out.c_str(), csv_path.c_str());
   }
-  return failed ? 1 : 0;
+  return mpi.broadcast(failed ? 1 : 0);
 }
 
 }  // namespace gnomon::cli

@@ -1,7 +1,8 @@
 # gnomon mc as a user meets it, read back with h5py: threads agree, run 0 is `gnomon run`,
-# --mc-run reproduces a row, samples have the requested moments, a killed batch resumes.
+# --mc-run reproduces a row, samples have the requested moments, a killed batch resumes, and
+# two MPI ranks (when MPI was found) give the threaded result.
 add_test(NAME montecarlo.cli
-         COMMAND ${CMAKE_COMMAND} -E env GNOMON=$<TARGET_FILE:gnomon>
+         COMMAND ${CMAKE_COMMAND} -E env GNOMON=$<TARGET_FILE:gnomon> "MPIRUN=${GNOMON_MPIRUN}"
                  /usr/bin/python3 -m pytest -q -p no:cacheprovider
                  ${CMAKE_CURRENT_SOURCE_DIR}/test_mc.py)
 set_tests_properties(montecarlo.cli PROPERTIES TIMEOUT 300)

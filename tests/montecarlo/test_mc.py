@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 GNOMON = os.environ.get("GNOMON", "build/gnomon")
+MPIRUN = os.environ.get("MPIRUN", "")
 
 SPHERE = """[dispersion]
 initial.altitude_ft = normal 100
@@ -182,6 +183,25 @@ def test_a_killed_batch_resumes_to_the_uninterrupted_result(work):
     assert resumed > 0 and computed > 0 and computed + resumed == 60
     a, attrs_a = summary(work / "full.h5")
     b, attrs_b = summary(work / "part.h5")
+    same_except_wall_time(a, b)
+    assert attrs_a == attrs_b
+
+
+@pytest.mark.skipif(not MPIRUN or MPIRUN.endswith("NOTFOUND"), reason="built without MPI")
+def test_two_mpi_ranks_give_the_threaded_result(work):
+    # atmos_13p1 re-trims every run, so the two ranks really share the work between them.
+    (work / "f16.ini").write_text("[dispersion]\ninitial.altitude_ft = normal 50\n")
+    args = ["mc", "atmos_13p1", "--runs", "16", "--dispersions", "f16.ini", "--end", "2",
+            "--rtol", "1e-6", "--atol", "1e-6", "--threads", "1"]
+    gnomon(*args, "--out", "threads.h5", "-q", cwd=work)
+    p = subprocess.run([MPIRUN, "--allow-run-as-root", "--oversubscribe", "-np", "2", GNOMON,
+                        *args, "--out", "mpi.h5"], cwd=work, capture_output=True, text=True,
+                       timeout=120)
+    assert p.returncode == 0, p.stderr
+    assert "and 1 more MPI ranks" in p.stdout
+    assert p.stdout.count("wrote") == 1  # rank 0 alone reports and writes
+    a, attrs_a = summary(work / "threads.h5")
+    b, attrs_b = summary(work / "mpi.h5")
     same_except_wall_time(a, b)
     assert attrs_a == attrs_b
 
