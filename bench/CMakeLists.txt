@@ -19,3 +19,10 @@ target_link_libraries(eom_bench PRIVATE gnomon_scenario)
 # Gravitation per evaluation: J2 before and after planets became data, harmonics by degree.
 gnomon_add_bench(gravity_bench gravity_bench.cpp)
 target_link_libraries(gravity_bench PRIVATE gnomon_environment)
+
+# The Monte Carlo throughput figure (docs/montecarlo.md): `cmake --build build --target mc_bench`
+# runs scripts/mc_bench.sh 1000 2 with this build's gnomon. Not a test: it takes tens of seconds.
+add_custom_target(mc_bench
+  COMMAND ${CMAKE_COMMAND} -E env GNOMON=$<TARGET_FILE:gnomon>
+          bash ${PROJECT_SOURCE_DIR}/scripts/mc_bench.sh 1000 2
+  DEPENDS gnomon USES_TERMINAL)

@@ -4,7 +4,8 @@
 set -euo pipefail
 packages=(build-essential cmake libsundials-dev libeigen3-dev libsuitesparse-dev libxml2-dev
           libboost-program-options-dev libgtest-dev libbenchmark-dev gnuplot-nox
-          libkml-dev libfmt-dev libqhull-dev libhdf5-dev python3-h5py python3-pytest chromium
+          libkml-dev libfmt-dev libqhull-dev libhdf5-dev libopenmpi-dev openmpi-bin python3-h5py
+          python3-pytest chromium
           clang-format-14 clang-tidy-14 python3)
 missing=()
 for p in "${packages[@]}"; do
