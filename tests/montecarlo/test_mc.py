@@ -125,6 +125,43 @@ def test_samples_have_the_requested_moments(work):
     assert np.all((fall > 0.5 * 31.95 * 0.25) & (fall < 0.5 * 32.05 * 0.25))
 
 
+def test_the_case_files_own_sections_and_a_file_that_replaces_them(work, tmp_path):
+    root = os.environ.get("GNOMON_SOURCE", os.path.join(os.path.dirname(__file__), "..", ".."))
+    text = open(os.path.join(root, "cases", "atmos_01.case")).read()
+    (work / "drop.case").write_text(text + "\n" + SPHERE)
+    gnomon("mc", "drop.case", "--runs", "6", "--end", "1", "--out", "own.h5", "-q", cwd=work)
+    gnomon("mc", "atmos_01", "--runs", "6", "--end", "1", "--dispersions", "sphere.ini",
+           "--out", "file.h5", "-q", cwd=work)
+    a, _ = summary(work / "own.h5")
+    b, _ = summary(work / "file.h5")
+    same_except_wall_time(a, b)
+    # --dispersions replaces the case's sections.
+    (work / "one.ini").write_text("[dispersion]\ninitial.altitude_ft = normal 1\n")
+    gnomon("mc", "drop.case", "--runs", "2", "--end", "1", "--dispersions", "one.ini",
+           "--out", "one.h5", "-q", cwd=work)
+    c, _ = summary(work / "one.h5")
+    assert "initial.latitude_deg" not in c.dtype.names
+    # A single run ignores both sections.
+    gnomon("run", "drop.case", "--end", "1", "-q", "-o", "single.csv", cwd=work)
+
+
+def test_a_failed_trim_fails_only_its_run(work):
+    # At this airspeed the F-16 trims at 40 000 ft and cannot at 50 000 ft (the trim needs more
+    # than full throttle: `gnomon run atmos_13p1 --set initial.altitude_ft=50000`).
+    (work / "high.ini").write_text("[dispersion]\ninitial.altitude_ft = uniform 10000 70000\n")
+    p = gnomon("mc", "atmos_13p1", "--runs", "12", "--dispersions", "high.ini", "--end", "1",
+               "--rtol", "1e-6", "--atol", "1e-6", "--out", "trim.h5", "-q", cwd=work, check=False)
+    s, attrs = summary(work / "trim.h5")
+    failed = s["status"] == b"trim_failed"
+    assert p.returncode == (1 if failed.any() else 0)
+    assert attrs["n_failed"] == failed.sum()
+    assert np.all(s["initial.altitude_ft"][failed] > 40000)
+    assert np.all(s["initial.altitude_ft"][~failed] < 50000)
+    assert all(b"[trim]: trim: " in m for m in s["message"][failed])
+    assert np.all(s["status"][~failed] == b"ok")
+    assert failed.any()
+
+
 def test_failed_runs_are_recorded_and_the_batch_goes_on(work):
     (work / "bad.ini").write_text("[dispersion]\ninitial.latitude_deg = uniform 80 100\n")
     p = gnomon("mc", "atmos_01", "--runs", "30", "--dispersions", "bad.ini", "--end", "0.5",
