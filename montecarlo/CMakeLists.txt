@@ -8,11 +8,12 @@ add_library(gnomon_montecarlo STATIC
   dispersion.cpp
   journal.cpp
   random.cpp
+  report.cpp
   summary_files.cpp
 )
 target_include_directories(gnomon_montecarlo PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(gnomon_montecarlo SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
-target_link_libraries(gnomon_montecarlo PUBLIC gnomon_scenario Threads::Threads
+target_link_libraries(gnomon_montecarlo PUBLIC gnomon_scenario gnomon_studies Threads::Threads
                       PRIVATE ${HDF5_C_LIBRARIES})
 
 # MPI is optional: without it `gnomon mc` runs on one machine's threads only.

@@ -1,6 +1,7 @@
 // gnomon mc: a Monte Carlo batch of one case (docs/montecarlo.md).
 #include <unistd.h>
 
+#include <algorithm>
 #include <boost/program_options.hpp>
 #include <chrono>
 #include <cstdio>
@@ -19,6 +20,7 @@
 #include "montecarlo/mpi_batch.hpp"
 #endif
 #include "montecarlo/random.hpp"
+#include "montecarlo/report.hpp"
 #include "montecarlo/summary_files.hpp"
 #include "scenario/case_file.hpp"
 #include "simulator/output_file.hpp"
@@ -104,7 +106,12 @@ int cmd_mc(const std::vector<std::string>& args) {
       "trajectories", po::value<std::string>()->default_value("none"),
       "none | all: also keep every run's rows")(
       "resume", "continue the batch from its journal, computing only the missing runs")(
-      "quiet,q", "no summary line");
+      "report", po::value<std::string>(),
+      "DIR: an HTML page with percentiles, histograms, the footprint and (with --trajectories "
+      "all) envelopes")(
+      "report-outputs", po::value<std::string>(),
+      "comma-separated output columns for --report (default altitudeMsl_ft,trueAirspeed_nmi_h,"
+      "latitude_deg,longitude_deg)")("quiet,q", "no summary line");
   add_solver_options(desc);
   // Under mpirun or srun: every rank checks the input alike, rank 0 alone speaks and writes.
   const MpiSession mpi;
@@ -170,6 +177,18 @@ int cmd_mc(const std::vector<std::string>& args) {
   const std::string csv_path = stem + ".csv";
   const std::string journal_path = out + ".journal";
   const montecarlo::BatchLayout layout = montecarlo::make_layout(nominal, spec);
+  std::vector<std::string> report_outputs = montecarlo::default_report_outputs();
+  if (vm.count("report-outputs")) {
+    report_outputs.clear();
+    std::stringstream list(vm["report-outputs"].as<std::string>());
+    for (std::string name; std::getline(list, name, ',');) report_outputs.push_back(name);
+  }
+  for (const auto& name : report_outputs) {
+    if (std::find(layout.output_names.begin(), layout.output_names.end(), name) ==
+        layout.output_names.end()) {
+      return bad("--report-outputs: \"" + name + "\" is not an output column of " + nominal.id);
+    }
+  }
   const std::string solver = solver_settings(nominal);
   std::string set_text;
   for (const auto& o : read_overrides(vm)) set_text += o.parameter + "=" + o.value + " ";
@@ -280,6 +299,12 @@ int cmd_mc(const std::vector<std::string>& args) {
                             {"trajectories", traj}},
                            settings.keep_trajectories);
     montecarlo::write_summary_csv(csv_path, layout, rows);
+    if (vm.count("report")) {
+      const std::string note =
+          montecarlo::write_report(vm["report"].as<std::string>(), nominal.id + ": Monte Carlo",
+                                   layout, rows, report_outputs);
+      if (!note.empty()) std::cerr << "gnomon mc: --report: " << note << "\n";
+    }
   } catch (const std::exception& e) {
     std::cerr << "gnomon mc: " << e.what() << "\n";
     return mpi.broadcast(1);

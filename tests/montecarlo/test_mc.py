@@ -190,6 +190,30 @@ def test_trajectories_all_keeps_every_row(work):
         assert sorted(f["trajectories"].keys()) == ["run_0", "run_1", "run_2"]
 
 
+def test_report_percentiles_agree_with_numpy_and_its_plots_exist(work):
+    gnomon("mc", "atmos_01", "--runs", "40", "--dispersions", "sphere.ini", "--end", "1",
+           "--trajectories", "all", "--report", "rep", "--out", "r.h5", "-q", cwd=work)
+    s, _ = summary(work / "r.h5")
+    with open(work / "rep" / "percentiles.csv") as f:
+        rows = {r["quantity"]: r for r in csv.DictReader(f)}
+    for name in ("initial.altitude_ft", "initial.latitude_deg", "altitudeMsl_ft",
+                 "longitude_deg"):
+        for p in (1, 50, 99):
+            # numpy's default percentile is the same linear interpolation between order
+            # statistics, computed independently here.
+            assert float(rows[name][f"p{p}"]) == pytest.approx(np.percentile(s[name], p),
+                                                               rel=1e-12), (name, p)
+        assert int(rows[name]["runs"]) == 40
+    page = (work / "rep" / "index.html").read_text()
+    for png in ("hist_initial_altitude_ft.png", "footprint.png",
+                "envelope_altitudeMsl_ft.png"):
+        assert f'src="{png}"' in page
+        assert (work / "rep" / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    p = gnomon("mc", "atmos_01", "--runs", "3", "--dispersions", "sphere.ini",
+               "--report-outputs", "bogus_ft", "--report", "rep2", cwd=work, check=False)
+    assert p.returncode == 2 and "--report-outputs: \"bogus_ft\"" in p.stderr
+
+
 def test_a_killed_batch_resumes_to_the_uninterrupted_result(work):
     # A batch long enough to kill part of the way (each F-16 run re-trims).
     (work / "f16.ini").write_text("[dispersion]\ninitial.altitude_ft = normal 50\n"
