@@ -172,6 +172,9 @@ CaseFile CaseFile::parse(const std::string& text, const std::string& path) {
       cf.sections_.push_back(CaseSection{section, section_name, line_no});
       continue;
     }
+    // Monte Carlo's sections have a syntax of their own ("A B = RHO") and are read by
+    // montecarlo/dispersion.cpp; a single run ignores them.
+    if (section == "dispersion" || section == "correlation") continue;
     const auto [key, value] = read_key_value(line, !section.empty(), err);
     cf.entries_.push_back(
         CaseEntry{section, section_name, std::string(key), std::string(value), line_no, false, {}});

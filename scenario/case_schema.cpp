@@ -70,6 +70,15 @@ constexpr SectionSchema kSections[] = {
      .description = "The figure, rotation and gravity the vehicle flies over (docs/planets.md); "
                     "absent: WGS-84 with J2."},
     {.name = "stop", .description = "Conditions that end the run before end_time."},
+    {.name = "dispersion",
+     .description = "Read by gnomon mc only (docs/montecarlo.md); a single run ignores it.",
+     .other_keys = "`PARAMETER = normal SIGMA`, `uniform LOW HIGH` or `truncnormal SIGMA LOW "
+                   "HIGH`, PARAMETER a scalar key named SECTION.KEY with its unit suffix "
+                   "(initial.altitude_ft)."},
+    {.name = "correlation",
+     .description = "Read by gnomon mc only (docs/montecarlo.md); a single run ignores it.",
+     .other_keys = "`PARAMETER_A PARAMETER_B = RHO`: the correlation of two dispersed "
+                   "parameters."},
     {.name = "event",
      .named = true,
      .description = "One per event, each with its own NAME: at time, set or step vehicle "

@@ -15,5 +15,6 @@ int cmd_bench(const std::vector<std::string>& args);
 int cmd_dml(const std::vector<std::string>& args);
 int cmd_trim(const std::vector<std::string>& args);
 int cmd_help(const std::vector<std::string>& args);
+int cmd_mc(const std::vector<std::string>& args);
 
 }  // namespace gnomon::cli

@@ -296,7 +296,8 @@ TEST(CaseSchema, AValueOutsideTheAllowedOnesIsRefused) {
             "x.case:13: atmosphere: \"isa\" is not one of us1976, exponential, table, none");
   EXPECT_EQ(error_of(std::string(kGood) + "[initial2]\n"),
             "x.case:12: [initial2]: unknown section (known: [case], [initial], [vehicle], [trim], "
-            "[solver], [environment], [turbulence], [planet], [stop], [event NAME])");
+            "[solver], [environment], [turbulence], [planet], [stop], [dispersion], [correlation], "
+            "[event NAME])");
   EXPECT_EQ(error_of(std::string(kGood) + "[stop]\nground_impact = yes\n"),
             "x.case:13: ground_impact: \"yes\" is not one of true, false");
   EXPECT_EQ(error_of(with("type = dml_body", "type = glider")),
