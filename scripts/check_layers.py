@@ -7,7 +7,7 @@ Layers, lowest first (docs/architecture.md):
   2 solvers/
   3 simulator/
   4 scenario/, studies/, validation/, views/
-  5 apps/ (executables)
+  5 apps/ (executables), python/ (the Python module)
 An include of "X/..." from a file in layer L is an error when X is in a layer above L. Tests
 (any tests/ folder), bench/ and fuzz/ may include anything and are not checked.
 
@@ -29,6 +29,7 @@ LAYERS = [
     ("validation/", 4),
     ("views/", 4),
     ("apps/", 5),
+    ("python/", 5),
 ]
 UNCHECKED = ("tests/", "bench/", "fuzz/", "build")
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"')

@@ -1,0 +1,31 @@
+# The Python module: `import gnomon` from build/python (PYTHONPATH) or from the install prefix.
+# build/python/gnomon/ is a package: the _gnomon extension beside the pure-Python files.
+set(gnomon_python_dir ${PROJECT_BINARY_DIR}/python/gnomon)
+
+pybind11_add_module(_gnomon MODULE
+  src/module.cpp
+  src/errors.cpp
+  src/case.cpp
+  src/result.cpp
+  src/run.cpp
+  src/trim.cpp
+  src/validate.cpp
+  src/dml.cpp
+)
+target_link_libraries(_gnomon PRIVATE gnomon_scenario gnomon_validation gnomon_dml
+                      gnomon_studies)
+set_target_properties(_gnomon PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${gnomon_python_dir})
+
+# The pure-Python part is copied (configure_file re-runs CMake when one changes).
+set(gnomon_python_files __init__.py)
+foreach(f IN LISTS gnomon_python_files)
+  configure_file(gnomon/${f} ${gnomon_python_dir}/${f} COPYONLY)
+endforeach()
+
+# Installed as <prefix>/<GNOMON_PYTHON_INSTALL_DIR>/gnomon (README, "Python").
+set(GNOMON_PYTHON_INSTALL_DIR
+    "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages"
+    CACHE STRING "Where `cmake --install` puts the gnomon package, relative to the prefix")
+install(TARGETS _gnomon LIBRARY DESTINATION ${GNOMON_PYTHON_INSTALL_DIR}/gnomon)
+list(TRANSFORM gnomon_python_files PREPEND gnomon/)
+install(FILES ${gnomon_python_files} DESTINATION ${GNOMON_PYTHON_INSTALL_DIR}/gnomon)
