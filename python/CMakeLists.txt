@@ -29,3 +29,17 @@ set(GNOMON_PYTHON_INSTALL_DIR
 install(TARGETS _gnomon LIBRARY DESTINATION ${GNOMON_PYTHON_INSTALL_DIR}/gnomon)
 list(TRANSFORM gnomon_python_files PREPEND gnomon/)
 install(FILES ${gnomon_python_files} DESTINATION ${GNOMON_PYTHON_INSTALL_DIR}/gnomon)
+
+# pytest over python/tests, against the module just built and the CLI beside it (the tests
+# compare the two). The examples are a test of their own.
+set(gnomon_python_test_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python"
+    "GNOMON_CLI=$<TARGET_FILE:gnomon>" "PYTHONDONTWRITEBYTECODE=1")
+add_test(NAME python.pytest
+         COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                 --ignore=${CMAKE_CURRENT_SOURCE_DIR}/tests/test_examples.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+add_test(NAME python.examples
+         COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_examples.py)
+set_tests_properties(python.pytest python.examples PROPERTIES ENVIRONMENT
+                     "${gnomon_python_test_env}" LABELS python)
