@@ -28,6 +28,11 @@ from ._gnomon import (  # noqa: F401  (re-exported)
     validate,
 )
 
+import sys as _sys
+
+# `import gnomon.dml` and `from gnomon.dml import load` work as for a real submodule.
+_sys.modules[__name__ + ".dml"] = dml
+
 __all__ = [
     "Case",
     "ColumnScore",

@@ -101,7 +101,7 @@ py::dict check(const PyModel& pm) {
       e["expected"] = x.expected;
       e["found"] = x.found;
       e["tol"] = x.tol;
-      return std::move(e);
+      return e;
     };
     d["first_bad_internal"] = mismatch(s.internal_failed, s.first_bad_internal);
     d["first_bad_output"] = mismatch(s.output_failed, s.first_bad_output);

@@ -3,6 +3,7 @@
 #include <pybind11/stl.h>
 
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "python/src/bindings.hpp"
@@ -39,9 +40,9 @@ validation::Table table_of(const Result& r) {
   return t;
 }
 
-validation::Report validate(const py::object& ours, const Case& c, const py::object& reference) {
-  const std::string ref =
-      reference.is_none() ? c.scenario->reference_id : reference.cast<std::string>();
+validation::Report validate(const py::object& ours, const Case& c,
+                            const std::optional<std::string>& reference) {
+  const std::string ref = reference.value_or(c.scenario->reference_id);
   validation::Table table;
   if (py::isinstance<Result>(ours)) {
     table = table_of(*ours.cast<std::shared_ptr<Result>>());
