@@ -88,7 +88,8 @@ def test_malformed_case_file_names_file_and_line(tmp_path):
     path = tmp_path / "bad.case"
     path.write_text(text)
     line = text.splitlines().index("end_time_s = 30 s") + 1
-    with pytest.raises(ValueError, match=rf"bad\.case:{line}: end_time_s: \"30 s\" is not a"):
+    # The reader takes the number and its unit from the key, so "30 s" is a stray "s".
+    with pytest.raises(ValueError, match=rf"bad\.case:{line}: end_time_s: \"s\" is not a finite"):
         gnomon.load_case(path)
 
 
@@ -105,9 +106,14 @@ def test_unknown_column():
 
 def test_unwritable_csv(tmp_path):
     res = gnomon.run(CASE.replace(end_time_s=0.2))
-    with pytest.raises(OSError, match=r"no_dir"):
-        res.write_csv(str(tmp_path / "no_dir" / "x.csv"))
-    assert not (tmp_path / "no_dir").exists()
+    # A missing folder is created (as the CLI does), but never through a regular file.
+    blocker = tmp_path / "a_file"
+    blocker.write_text("")
+    with pytest.raises(OSError, match=r"a_file/x\.csv: "):
+        res.write_csv(str(blocker / "x.csv"))
+    assert blocker.read_text() == ""
+    with pytest.raises(OSError, match=r"is a directory"):
+        res.write_csv(str(tmp_path))
 
 
 def test_trim_of_a_vehicle_without_trim():
@@ -163,7 +169,9 @@ def test_dml_unknown_input(aero):
 
 
 def test_dml_computed_variable(aero):
-    out = next(iter(aero.outputs))["name"]
+    # cx (the X-force coefficient) is computed from the tables; cbar, a constant, is not.
+    out = "cx"
+    assert out in [v["name"] for v in aero.outputs]
     with pytest.raises(ValueError, match=rf"'{out}' is computed by .*F16_aero\.dml and cannot be set"):
         aero.eval(**{out: 1.0})
 

@@ -53,8 +53,8 @@ def test_validate_matches_the_cli(case_id, cli, tmp_path):
         assert set(row) == {"column", "key", "judged", "r", "r_w", "inside_fraction", "participants"}
 
 
-def test_stats_are_the_cli_stats(cli):
-    printed = cli("run", "atmos_01", "-q", "--stats", "-o", "/dev/null")
+def test_stats_are_the_cli_stats(cli, tmp_path):
+    printed = cli("run", "atmos_01", "-q", "--stats", "-o", str(tmp_path / "x.csv"))
     expected = json.loads(printed.stdout)
     stats = gnomon.run(gnomon.load_case("atmos_01")).stats
     for key, value in expected.items():
@@ -75,7 +75,7 @@ def test_shapes_dtypes_and_units():
     assert np.allclose(np.diff(res.time), 0.1, rtol=0, atol=1e-12)
     alt = res["altitudeMsl_ft"]
     assert alt.dtype == np.float64 and alt.shape == (301,)
-    assert alt[0] == pytest.approx(30000.0, rel=1e-14)
+    assert alt[0] == pytest.approx(30000.0, abs=1e-8)
     assert not alt.flags.writeable
     assert res.columns[0] == "time" and isinstance(res.columns, list)
     units = res.units
@@ -119,7 +119,8 @@ def test_replace_goes_through_the_case_reader(cli, tmp_path):
     assert case.overrides == [("case.end_time_s", "2"), ("initial.altitude_ft", "31000.5")]
     res = gnomon.run(case)
     assert len(res) == 21 and res.time[-1] == 2.0
-    assert res["altitudeMsl_ft"][0] == pytest.approx(31000.5, rel=1e-14)
+    # ft -> m -> geodetic -> ECEF and back: a few 1e-10 ft of round-off.
+    assert res["altitudeMsl_ft"][0] == pytest.approx(31000.5, abs=1e-8)
     # Exactly the CLI's --set path.
     cli_csv = tmp_path / "cli.csv"
     cli("run", "atmos_01", "-q", "-o", str(cli_csv), "--set", "case.end_time_s=2",
