@@ -43,3 +43,8 @@ add_test(NAME python.examples
                  ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_examples.py)
 set_tests_properties(python.pytest python.examples PROPERTIES ENVIRONMENT
                      "${gnomon_python_test_env}" LABELS python)
+add_test(NAME python.install
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_install.sh ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/install_work ${Python3_EXECUTABLE}
+                 ${GNOMON_PYTHON_INSTALL_DIR})
+set_tests_properties(python.install PROPERTIES LABELS "python;install" TIMEOUT 600)

@@ -61,8 +61,7 @@ std::string value_text(const std::string& parameter, const py::handle& v) {
 
 // {"altitude_ft": 31000} under "initial" -> initial.altitude_ft = 31000; a dict inside a dict
 // is a named section: event={"step": {"time_s": 5}} -> event.step.time_s = 5.
-void add_section(const std::string& prefix, const py::dict& d,
-                 std::vector<runner::Override>& out) {
+void add_section(const std::string& prefix, const py::dict& d, std::vector<runner::Override>& out) {
   for (const auto& [k, v] : d) {
     if (!py::isinstance<py::str>(k)) {
       throw py::type_error("replace(): " + prefix + ": keys must be strings, got " +
@@ -133,7 +132,8 @@ void register_case(py::module_& m) {
                    "A case file read, checked and built into a scenario, with the values set by\n"
                    "replace(). Immutable: replace() returns a new Case. Made by load_case().")
       .def_property_readonly(
-          "id", [](const Case& c) { return c.scenario->id; }, "The case file's stem (\"atmos_11\").")
+          "id", [](const Case& c) { return c.scenario->id; },
+          "The case file's stem (\"atmos_11\").")
       .def_property_readonly(
           "title", [](const Case& c) { return c.scenario->title; }, "[case] title.")
       .def_property_readonly(

@@ -60,8 +60,8 @@ py::dict eval(const PyModel& pm, bool internal, const py::kwargs& inputs) {
     }
     const double x = py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>();
     if (!std::isfinite(x)) {
-      throw py::value_error("value of '" + key + "' is not a finite number: " +
-                            std::string(py::repr(value)));
+      throw py::value_error("value of '" + key +
+                            "' is not a finite number: " + std::string(py::repr(value)));
     }
     v[*index] = x;
   }
@@ -163,10 +163,10 @@ void register_dml(py::module_& parent) {
       .def_property_readonly(
           "path", [](const PyModel& p) { return p.model->path(); }, "The file loaded.")
       .def_property_readonly(
-          "name", [](const PyModel& p) { return p.model->header().name; },
-          "fileHeader name.")
+          "name", [](const PyModel& p) { return p.model->header().name; }, "fileHeader name.")
       .def_property_readonly(
-          "inputs", [](const PyModel& p) { return variables(*p.model, p.model->declared_inputs()); },
+          "inputs",
+          [](const PyModel& p) { return variables(*p.model, p.model->declared_inputs()); },
           "The variables flagged <isInput/>, in file order, each a dict: name (varID),\n"
           "long_name (the name attribute), units, description, initial_value.")
       .def_property_readonly(
@@ -179,8 +179,7 @@ void register_dml(py::module_& parent) {
           "(of the variable, or of the variable the table feeds), pdf, effect, nominal,\n"
           "num_sigmas, lower, upper, symmetric.")
       .def(
-          "eval",
-          [](const PyModel& p, const py::kwargs& inputs) { return eval(p, false, inputs); },
+          "eval", [](const PyModel& p, const py::kwargs& inputs) { return eval(p, false, inputs); },
           "eval(**inputs) -> dict\n\n"
           "Evaluates the model with the given inputs (by varID or name; the others at their\n"
           "initialValue) and returns every <isOutput/> variable: varID -> value, in the file's\n"
@@ -197,9 +196,8 @@ void register_dml(py::module_& parent) {
            "shots: [{name, passed, worst_var, worst_ratio, worst_deviation, worst_tol,\n"
            "outputs_checked, internal_checked, first_bad_internal, first_bad_output}]}.\n"
            "A file without check data passes with no shots.")
-      .def("__repr__", [](const PyModel& p) {
-        return "<gnomon.dml.Model " + p.model->path() + ">";
-      });
+      .def("__repr__",
+           [](const PyModel& p) { return "<gnomon.dml.Model " + p.model->path() + ">"; });
 
   m.def(
       "load",

@@ -47,8 +47,8 @@ void register_errors(py::module_& m) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const FileMissing& e) {
-      py::object error = py::reinterpret_borrow<py::object>(PyExc_FileNotFoundError)(
-          ENOENT, e.what(), e.path);
+      py::object error =
+          py::reinterpret_borrow<py::object>(PyExc_FileNotFoundError)(ENOENT, e.what(), e.path);
       PyErr_SetObject(PyExc_FileNotFoundError, error.ptr());
     } catch (const runner::CaseError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());

@@ -49,8 +49,8 @@ namespace {
 py::array_t<double> column_array(const std::shared_ptr<Result>& r, std::size_t i) {
   const auto n = static_cast<py::ssize_t>(r->columns.size());
   py::array_t<double> a({static_cast<py::ssize_t>(r->rows)},
-                        {static_cast<py::ssize_t>(sizeof(double)) * n},
-                        r->values.data() + i, py::cast(r));
+                        {static_cast<py::ssize_t>(sizeof(double)) * n}, r->values.data() + i,
+                        py::cast(r));
   py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
   return a;
 }
@@ -147,8 +147,7 @@ void register_result(py::module_& m) {
                                   {static_cast<py::ssize_t>(sizeof(double)) * n,
                                    static_cast<py::ssize_t>(sizeof(double))},
                                   r->values.data(), py::cast(r));
-            py::detail::array_proxy(a.ptr())->flags &=
-                ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+            py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
             return a;
           },
           "All rows as a read-only (rows, columns) float64 array, in the order of columns.")
@@ -156,7 +155,8 @@ void register_result(py::module_& m) {
           "events",
           [](const Result& r) {
             py::list out;
-            for (const auto& e : r.summary.result.log) out.append(py::make_tuple(e.t, e.name, e.note));
+            for (const auto& e : r.summary.result.log)
+              out.append(py::make_tuple(e.t, e.name, e.note));
             return out;
           },
           "The event log as a list of (time_s, name, description), in the order they fired.")

@@ -16,7 +16,8 @@ std::shared_ptr<Result> run_case(const Case& c) {
   r->atol = s.solver.atol;
   const std::size_t n = r->columns.size();
   std::vector<double> factor(n);
-  for (std::size_t i = 0; i < n; ++i) factor[i] = runner::to_output_units(i, runner::UnitSystem::nasa);
+  for (std::size_t i = 0; i < n; ++i)
+    factor[i] = runner::to_output_units(i, runner::UnitSystem::nasa);
   // The row count is known from the end time unless a stop condition ends the run early.
   r->values.reserve(n * (static_cast<std::size_t>(s.end_time_s / s.output_interval_s) + 2));
   std::string failure;

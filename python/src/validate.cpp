@@ -83,8 +83,8 @@ void register_validate(py::module_& m) {
       .def_readonly("participants", &validation::ColumnResult::participants,
                     "Participant files that have this column.")
       .def("__repr__", [](const validation::ColumnResult& c) {
-        return "<gnomon.ColumnScore " + c.column + ": r " + validation::ratio_text(c.r) +
-               ", r_w " + validation::ratio_text(c.r_w) + ">";
+        return "<gnomon.ColumnScore " + c.column + ": r " + validation::ratio_text(c.r) + ", r_w " +
+               validation::ratio_text(c.r_w) + ">";
       });
 
   py::class_<validation::Report>(

@@ -183,9 +183,12 @@ def test_solver_error_carries_the_partial_result():
     with pytest.raises(gnomon.SolverError) as info:
         gnomon.run(case)
     assert isinstance(info.value, RuntimeError)
-    assert "atmos_01" in str(info.value)
+    assert str(info.value).startswith("atmos_01: cvode-bdf: ")
+    assert "too much accuracy requested" in str(info.value)
+    # The t = 0 row is handed over before the first step fails.
     partial = info.value.partial
-    assert partial is None or (not partial.complete and len(partial) < 301)
+    assert isinstance(partial, gnomon.Result) and not partial.complete
+    assert len(partial) == 1 and partial.time[0] == 0.0
 
 
 def test_trim_residuals_are_below_the_trim_tolerance(cli):
