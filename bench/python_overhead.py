@@ -14,6 +14,7 @@ import json
 import os
 import statistics
 import subprocess
+import tempfile
 import time
 import timeit
 
@@ -42,15 +43,20 @@ def main():
     print(f"  gnomon.run from Python: median {statistics.median(calls) * 1e3:.3f} ms, "
           f"timeit best {best * 1e3:.3f} ms")
     print(f"  C++ run (Result.wall_time_s): median {statistics.median(cxx) * 1e3:.3f} ms")
+    # On a shared machine a call is now and then preempted: the median and the 90th percentile
+    # say what a call costs, the maximum only says how busy the machine was.
+    p90 = statistics.quantiles(overheads, n=10)[-1]
     print(f"  overhead per call: median {statistics.median(overheads) * 1e3:.3f} ms, "
-          f"max {max(overheads) * 1e3:.3f} ms")
+          f"90th percentile {p90 * 1e3:.3f} ms, max {max(overheads) * 1e3:.3f} ms")
     cli = os.environ.get("GNOMON_CLI", "build/gnomon")
     if os.access(cli, os.X_OK):
         walls = []
-        for _ in range(5):
-            p = subprocess.run([cli, "run", case.id, "-q", "--stats", "-o", os.devnull],
-                               capture_output=True, text=True, check=True)
-            walls.append(json.loads(p.stdout)["wall_time_s"])
+        with tempfile.TemporaryDirectory() as tmp:
+            for _ in range(5):
+                p = subprocess.run([cli, "run", case.id, "-q", "--stats", "-o",
+                                    os.path.join(tmp, "run.csv")],
+                                   capture_output=True, text=True, check=True)
+                walls.append(json.loads(p.stdout)["wall_time_s"])
         print(f"  CLI `gnomon run {case.id} --stats` wall_time_s: median "
               f"{statistics.median(walls) * 1e3:.3f} ms (the run only, no process start)")
 
