@@ -6,7 +6,7 @@ packages=(build-essential cmake libsundials-dev libeigen3-dev libsuitesparse-dev
           libboost-program-options-dev libgtest-dev libbenchmark-dev gnuplot-nox
           libkml-dev libfmt-dev libqhull-dev chromium clang-format-14 clang-tidy-14 python3
           python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
-          python3-matplotlib)
+          python3-matplotlib python3-pandas)
 missing=()
 for p in "${packages[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")

@@ -1,7 +1,8 @@
 """gnomon.run against `gnomon run`: the same rows bit for bit, and the shapes, dtypes and units."""
 import csv
 import json
-import math
+import os
+import sys
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
@@ -16,7 +17,12 @@ def read_csv(path):
     return rows[0], np.array([[float(x) for x in r] for r in rows[1:]])
 
 
-@pytest.mark.parametrize("case_id", ["atmos_01", "atmos_13p1", "atmos_17"])
+# GNOMON_PY_ALL_CASES=1 (CTest python.all_cases, label slow): every bundled check case.
+COMPARED = (["atmos_01", "atmos_13p1", "atmos_17"] if not os.environ.get("GNOMON_PY_ALL_CASES")
+            else [case_id for case_id, _ in gnomon.cases() if case_id.startswith("atmos_")])
+
+
+@pytest.mark.parametrize("case_id", COMPARED)
 def test_run_matches_the_cli_bit_for_bit(case_id, cli, tmp_path):
     cli_csv = tmp_path / "cli.csv"
     cli("run", case_id, "--units", "nasa", "-q", "-o", str(cli_csv))
@@ -158,14 +164,16 @@ def test_eight_threads_give_the_same_result():
         assert np.array_equal(r.data, reference)
 
 
-def test_to_pandas():
+def test_to_pandas_without_pandas(monkeypatch):
     res = gnomon.run(gnomon.load_case("atmos_01").replace(end_time_s=1))
-    try:
-        import pandas  # noqa: F401
-    except ImportError:
-        with pytest.raises(ImportError, match="needs pandas .*python3-pandas"):
-            res.to_pandas()
-        return
+    monkeypatch.setitem(sys.modules, "pandas", None)  # import pandas now raises ImportError
+    with pytest.raises(ImportError, match=r"needs pandas \(Debian: apt install python3-pandas\)"):
+        res.to_pandas()
+
+
+def test_to_pandas():
+    pytest.importorskip("pandas")
+    res = gnomon.run(gnomon.load_case("atmos_01").replace(end_time_s=1))
     df = res.to_pandas()
     assert list(df.columns) == res.columns and len(df) == len(res)
     assert np.array_equal(df["altitudeMsl_ft"].to_numpy(), res["altitudeMsl_ft"])
