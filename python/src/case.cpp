@@ -4,8 +4,10 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string_view>
 
+#include "models/dml/model.hpp"
 #include "python/src/bindings.hpp"
 #include "scenario/case_file.hpp"
 #include "scenario/scenario_builder.hpp"
@@ -112,8 +114,23 @@ Case make_case(const std::string& source, std::vector<runner::Override> override
     throw FileMissing(e.what(), source);
   }
   Case c{source, std::move(overrides), nullptr};
-  c.scenario = std::make_shared<const simulator::Scenario>(
-      runner::build_scenario(runner::parse_case(path, c.overrides)));
+  try {
+    c.scenario = std::make_shared<const simulator::Scenario>(
+        runner::build_scenario(runner::parse_case(path, c.overrides)));
+  } catch (const dml::LoadError& e) {
+    // A model the case names that is not there is a missing file, not a malformed one: the
+    // loader's "PATH: cannot open the file" (models/dml/xml.cpp) for a PATH that does not exist.
+    const std::string message = e.what();
+    constexpr std::string_view kCannotOpen = ": cannot open the file";
+    std::error_code ec;
+    if (message.ends_with(kCannotOpen)) {
+      const std::string model = message.substr(0, message.size() - kCannotOpen.size());
+      if (!std::filesystem::exists(model, ec)) {
+        throw FileMissing(message + " (named by " + path + ")", model);
+      }
+    }
+    throw;
+  }
   return c;
 }
 

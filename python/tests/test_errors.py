@@ -56,7 +56,9 @@ BAD_CASE_INPUT = [
     ("negative output interval", lambda: CASE.replace(output_interval_s=-1), ValueError,
      r"\[case\]: output_interval must be positive"),
     ("missing vehicle model", lambda: CASE.replace(vehicle={"aero_model": "nope.dml"}),
-     ValueError, r"nope\.dml"),
+     FileNotFoundError, r"models/data/nope\.dml: cannot open the file \(named by .*atmos_01\.case\)"),
+    ("bool for a number", lambda: CASE.replace(initial={"altitude_ft": True}), ValueError,
+     r"initial\.altitude_ft = on: \"on\" is not a finite number"),
 ]
 
 
