@@ -48,10 +48,3 @@ add_test(NAME python.install
                  ${CMAKE_CURRENT_BINARY_DIR}/install_work ${Python3_EXECUTABLE}
                  ${GNOMON_PYTHON_INSTALL_DIR})
 set_tests_properties(python.install PROPERTIES LABELS "python;install" TIMEOUT 600)
-# Every check case from Python against the CLI, bit for bit (a few minutes).
-add_test(NAME python.all_cases
-         COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
-                 ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_run.py -k test_run_matches_the_cli)
-set_tests_properties(python.all_cases PROPERTIES ENVIRONMENT
-                     "${gnomon_python_test_env};GNOMON_PY_ALL_CASES=1" LABELS "python;slow"
-                     TIMEOUT 1800)

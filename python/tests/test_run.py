@@ -17,9 +17,12 @@ def read_csv(path):
     return rows[0], np.array([[float(x) for x in r] for r in rows[1:]])
 
 
-# GNOMON_PY_ALL_CASES=1 (CTest python.all_cases, label slow): every bundled check case.
-COMPARED = (["atmos_01", "atmos_13p1", "atmos_17"] if not os.environ.get("GNOMON_PY_ALL_CASES")
-            else [case_id for case_id, _ in gnomon.cases() if case_id.startswith("atmos_")])
+# Every bundled check case (about 2 s for all of them, CLI and Python).
+COMPARED = [case_id for case_id, _ in gnomon.cases() if case_id.startswith("atmos_")]
+
+
+def test_the_compared_cases_include_1_13p1_and_17():
+    assert {"atmos_01", "atmos_13p1", "atmos_17"} <= set(COMPARED) and len(COMPARED) >= 17
 
 
 @pytest.mark.parametrize("case_id", COMPARED)
