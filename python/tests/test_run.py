@@ -1,7 +1,6 @@
 """gnomon.run against `gnomon run`: the same rows bit for bit, and the shapes, dtypes and units."""
 import csv
 import json
-import os
 import sys
 from concurrent.futures import ThreadPoolExecutor
 
