@@ -11,9 +11,10 @@ pybind11_add_module(_gnomon MODULE
   src/trim.cpp
   src/validate.cpp
   src/dml.cpp
+  src/mc.cpp
 )
 target_link_libraries(_gnomon PRIVATE gnomon_scenario gnomon_validation gnomon_dml
-                      gnomon_studies)
+                      gnomon_studies gnomon_montecarlo)
 set_target_properties(_gnomon PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${gnomon_python_dir})
 
 # The pure-Python part is copied (configure_file re-runs CMake when one changes).

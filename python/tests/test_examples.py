@@ -45,3 +45,16 @@ def test_sweep_writes_one_row_per_altitude(tmp_path):
         fall_m = float(r["fall_ft"]) * 0.3048
         g = 9.7803 - 3.086e-6 * (h_m - fall_m / 2)
         assert fall_m == pytest.approx(0.5 * g * t * t, rel=1e-2)
+
+
+def test_monte_carlo_histogram_writes_a_png(tmp_path):
+    png = tmp_path / "mc.png"
+    out = run_example("monte_carlo_histogram.py", "--runs", "24", "--threads", "2",
+                      "-o", str(png))
+    data = png.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 5000
+    line = next(l for l in out.splitlines() if "percentiles" in l)
+    assert line.startswith("24 of 24 runs ok"), line
+    p1, p50, p99 = (float(x) for x in line.split(":")[1].replace("ft", "").split("/"))
+    # The step command takes the F-16 from about 10 013 ft to about 10 113 ft (case 13.1).
+    assert p1 <= p50 <= p99 and 9900 < p50 < 10300, line
