@@ -16,6 +16,7 @@ pybind11_add_module(_gnomon MODULE
 target_link_libraries(_gnomon PRIVATE gnomon_scenario gnomon_validation gnomon_dml
                       gnomon_studies gnomon_montecarlo)
 set_target_properties(_gnomon PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${gnomon_python_dir})
+target_compile_definitions(_gnomon PRIVATE GNOMON_VERSION="${PROJECT_VERSION}")
 
 # The pure-Python part is copied (configure_file re-runs CMake when one changes).
 set(gnomon_python_files __init__.py)

@@ -34,8 +34,8 @@ import sys as _sys
 from . import _gnomon
 
 
-def mc(case, runs, seed=1, threads=None, dispersions=None):
-    """mc(case, runs, seed=1, threads=None, dispersions=None) -> numpy structured array
+def mc(case, runs, seed=1, threads=None, dispersions=None, out=None):
+    """mc(case, runs, seed=1, threads=None, dispersions=None, out=None) -> numpy structured array
 
     Runs `case` `runs` times under the dispersions of its [dispersion] and [correlation]
     sections (or of the file `dispersions`, in the same syntax), exactly as
@@ -46,7 +46,9 @@ def mc(case, runs, seed=1, threads=None, dispersions=None):
     final value of every output column (NASA names), one field per event time
     ("event.NAME.fired_at_s", NaN if it did not fire), steps, rhs_evals, wall_time_s. A run that
     fails is a row with its status and message; bad input raises ValueError. The GIL is
-    released while the runs go on (threads: default, the machine's hardware threads).
+    released while the runs go on (threads: default, the machine's hardware threads). With
+    `out` ("batch.h5"), the HDF5 file `gnomon mc --out` writes and its CSV beside it are
+    written too.
     """
     import numpy as np
 
@@ -60,7 +62,9 @@ def mc(case, runs, seed=1, threads=None, dispersions=None):
         dispersions = _os.fspath(dispersions)
         if not _os.path.isfile(dispersions):
             raise FileNotFoundError(f"{dispersions}: no such dispersions file")
-    names, columns = _gnomon._mc(case, runs, seed, int(threads), dispersions)
+    if out is not None:
+        out = _os.fspath(out)
+    names, columns = _gnomon._mc(case, runs, seed, int(threads), dispersions, out)
     arrays = []
     for name, values in zip(names, columns):
         if name in ("status", "message"):

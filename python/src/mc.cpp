@@ -11,9 +11,11 @@
 
 #include "montecarlo/batch.hpp"
 #include "montecarlo/dispersion.hpp"
+#include "montecarlo/summary_files.hpp"
 #include "python/src/bindings.hpp"
 #include "scenario/scenario_builder.hpp"
 #include "scenario/vehicle_cache.hpp"
+#include "solvers/registry.hpp"
 
 namespace gnomon::python {
 namespace {
@@ -39,8 +41,43 @@ montecarlo::DispersionSpec batch_dispersions(const std::string& case_path,
   return spec;
 }
 
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The files `gnomon mc --out` writes (HDF5 and the CSV beside it), with the attributes that
+// record how the batch was made.
+void write_files(const std::string& out, const Case& c, const std::string& case_path,
+                 const montecarlo::DispersionSpec& spec, const montecarlo::BatchLayout& layout,
+                 const simulator::Scenario& nominal, std::uint64_t seed,
+                 const std::vector<montecarlo::RunRecord>& records) {
+  std::string set_text;
+  for (const auto& o : c.overrides) set_text += o.parameter + "=" + o.value + " ";
+  const auto& o = nominal.solver;
+  const std::string solver = solvers::method_name(o.method) +
+                             " rtol=" + montecarlo::exact_text(o.rtol) +
+                             " atol=" + montecarlo::exact_text(o.atol);
+  montecarlo::write_hdf5(out, layout, records,
+                         {{"case_id", nominal.id},
+                          {"case_path", case_path},
+                          {"case_text", read_text(case_path)},
+                          {"set", set_text},
+                          {"dispersion_spec", spec.canonical()},
+                          {"dispersion_source", spec.source},
+                          {"gnomon_version", GNOMON_VERSION},
+                          {"solver_settings", solver},
+                          {"seed", std::to_string(seed)},
+                          {"trajectories", "none"}},
+                         false);
+  const std::string stem = out.ends_with(".h5") ? out.substr(0, out.size() - 3) : out;
+  montecarlo::write_summary_csv(stem + ".csv", layout, records);
+}
+
 py::tuple mc(const Case& c, std::uint64_t runs, std::uint64_t seed, unsigned threads,
-             const std::optional<std::string>& dispersions) {
+             const std::optional<std::string>& dispersions, const std::optional<std::string>& out) {
   if (runs < 1) throw std::invalid_argument("runs must be at least 1");
   if (threads < 1 || threads > 1024) throw std::invalid_argument("threads must be 1 to 1024");
   const std::string case_path = runner::resolve_case_path(c.source);
@@ -72,6 +109,10 @@ py::tuple mc(const Case& c, std::uint64_t runs, std::uint64_t seed, unsigned thr
   }
   std::sort(records.begin(), records.end(),
             [](const auto& a, const auto& b) { return a.run < b.run; });
+  if (out) {
+    py::gil_scoped_release release;
+    write_files(*out, c, case_path, spec, layout, nominal, seed, records);
+  }
   // Columns in the summary's field order (docs/montecarlo.md).
   py::list names, columns;
   const auto add = [&](const std::string& name, auto get) {
@@ -103,10 +144,10 @@ py::tuple mc(const Case& c, std::uint64_t runs, std::uint64_t seed, unsigned thr
 
 void register_mc(py::module_& m) {
   m.def("_mc", &mc, py::arg("case"), py::arg("runs"), py::arg("seed"), py::arg("threads"),
-        py::arg("dispersions") = std::nullopt,
-        "_mc(case, runs, seed, threads, dispersions=None) -> (names, columns)\n\n"
+        py::arg("dispersions") = std::nullopt, py::arg("out") = std::nullopt,
+        "_mc(case, runs, seed, threads, dispersions=None, out=None) -> (names, columns)\n\n"
         "The batch behind gnomon.mc: the summary as parallel lists, in the field order of\n"
-        "`gnomon mc`'s /summary table.");
+        "`gnomon mc`'s /summary table; with out, also the HDF5 file and the CSV beside it.");
 }
 
 }  // namespace gnomon::python

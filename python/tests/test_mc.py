@@ -51,6 +51,24 @@ def test_mc_equals_the_cli_batch(batch):
     assert ours["initial.altitude_ft"][1:].std() > 50.0
 
 
+def test_mc_writes_the_files_gnomon_mc_writes(batch):
+    case, spec, work = batch
+    ours = gnomon.mc(case, runs=10, seed=4, threads=2, dispersions=spec, out=work / "py.h5")
+    subprocess.run([CLI, "mc", "atmos_01", "--runs", "10", "--seed", "4", "--threads", "2",
+                    "--dispersions", str(spec), "--set", "case.end_time_s=3",
+                    "--out", str(work / "cli.h5")], check=True, capture_output=True, cwd=work)
+    with h5py.File(work / "py.h5") as p, h5py.File(work / "cli.h5") as c:
+        a, b = p["summary"][()], c["summary"][()]
+        assert a.dtype == b.dtype
+        for name in a.dtype.names:
+            if name != "wall_time_s":
+                assert (a[name] == b[name]).all(), name
+        for attr in ("case_id", "dispersion_spec", "seed", "n_runs", "n_failed"):
+            assert p.attrs[attr] == c.attrs[attr], attr
+    np.testing.assert_array_equal(ours["altitudeMsl_ft"], a["altitudeMsl_ft"])
+    assert (work / "py.csv").read_text().splitlines()[0] == (work / "cli.csv").read_text().splitlines()[0]
+
+
 def test_mc_threads_do_not_change_the_result(batch):
     case, spec, _ = batch
     one = gnomon.mc(case, runs=12, seed=2, threads=1, dispersions=spec)
