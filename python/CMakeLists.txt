@@ -24,7 +24,10 @@ foreach(f IN LISTS gnomon_python_files)
   configure_file(gnomon/${f} ${gnomon_python_dir}/${f} COPYONLY)
 endforeach()
 
-# Installed as <prefix>/<GNOMON_PYTHON_INSTALL_DIR>/gnomon (README, "Python").
+# Installed as <prefix>/<GNOMON_PYTHON_INSTALL_DIR>/gnomon (README, "Python"). GNUInstallDirs
+# here, not only in cmake/GnomonInstall.cmake: that file is read after this folder, and an
+# empty CMAKE_INSTALL_LIBDIR would put the package under /python3.11 in the cache.
+include(GNUInstallDirs)
 set(GNOMON_PYTHON_INSTALL_DIR
     "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages"
     CACHE STRING "Where `cmake --install` puts the gnomon package, relative to the prefix")
