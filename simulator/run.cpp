@@ -41,8 +41,8 @@ std::size_t num_output_columns(const models::Vehicle& vehicle) {
 
 void output_row(const eom::Environment& env, const models::Vehicle& vehicle,
                 const models::VehicleRunState& run, double t, std::span<const double> y,
-                std::span<double> row_si) {
-  std::vector<double> ydot(y.size());
+                std::span<double> row_si, std::vector<double>& ydot) {
+  ydot.resize(y.size());
   eom::Snapshot<double> s;
   eom::derivatives(env, vehicle, run, t, y, std::span<double>(ydot), s);
   runner::fill_nasa_columns(t, s, row_si);
@@ -129,6 +129,7 @@ void add_stop_events(events::RunLoop& loop, const Scenario& sc,
   if (sc.stops.empty()) return;
   struct Work {
     std::vector<double> row;
+    std::vector<double> ydot;
   };
   auto work = std::make_shared<Work>();
   work->row.resize(num_output_columns(*sc.vehicle));
@@ -139,7 +140,7 @@ void add_stop_events(events::RunLoop& loop, const Scenario& sc,
     se.once = true;
     se.fire_if_past_at_start = true;
     se.g = [work, &sc, &run, stop](double t, std::span<const double> y) {
-      output_row(sc.environment, *sc.vehicle, run, t, y, work->row);
+      output_row(sc.environment, *sc.vehicle, run, t, y, work->row, work->ydot);
       return work->row[stop.column] - stop.threshold_si;
     };
     se.apply = [reason = stop.reason](events::EventContext& ctx) {
@@ -189,11 +190,11 @@ RunSummary run(const Scenario& sc, const RowSink& sink) {
   ro.t0 = 0.0;
   ro.t_end = sc.end_time_s;
   ro.output_interval = sc.output_interval_s;
-  std::vector<double> row(num_output_columns(vehicle));
+  std::vector<double> row(num_output_columns(vehicle)), ydot;
   RunSummary summary;
   summary.result = loop.run(ro, y0, [&](double t, std::span<const double> y, bool is_event) {
     if (is_event) return;
-    output_row(sc.environment, vehicle, state, t, y, row);
+    output_row(sc.environment, vehicle, state, t, y, row, ydot);
     sink(row);
     ++summary.rows;
   });

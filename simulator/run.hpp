@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <functional>
 #include <span>
+#include <vector>
 
 #include "simulator/run_loop.hpp"
 #include "simulator/scenario.hpp"
@@ -30,10 +31,12 @@ solvers::OdeSystem make_system(const eom::Environment& env,
                                std::shared_ptr<const models::Vehicle> vehicle,
                                const models::VehicleRunState& run);
 
-// Output row (SI) for a state: NASA's columns then the vehicle's extras.
+// Output row (SI) for a state: NASA's columns then the vehicle's extras. `ydot` is the
+// caller's work space for the derivatives the row is made from (resized to y's size), so a row
+// per output time or per stop-condition evaluation allocates nothing after the first.
 std::size_t num_output_columns(const models::Vehicle& vehicle);
 void output_row(const eom::Environment& env, const models::Vehicle& vehicle,
                 const models::VehicleRunState& run, double t, std::span<const double> y,
-                std::span<double> row_si);
+                std::span<double> row_si, std::vector<double>& ydot);
 
 }  // namespace gnomon::simulator

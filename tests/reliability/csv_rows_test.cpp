@@ -1,6 +1,8 @@
 // The CSV row limit, apart from the other limits because it has to read 10 million rows.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -8,7 +10,10 @@
 #include "validation/table.hpp"
 
 TEST(CsvLimits, MoreThan10MillionRowsIsRefused) {
-  const auto path = (std::filesystem::temp_directory_path() / "gnomon-csv-rows.csv").string();
+  // One file per process: two suites on one machine (two clones) must not share it.
+  const auto path = (std::filesystem::temp_directory_path() /
+                     ("gnomon-csv-rows-" + std::to_string(::getpid()) + ".csv"))
+                        .string();
   std::FILE* f = std::fopen(path.c_str(), "wb");
   ASSERT_NE(f, nullptr);
   std::string chunk;
