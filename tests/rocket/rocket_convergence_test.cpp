@@ -1,9 +1,10 @@
 // Issue 12, item 5(b): case 17 judged by its own convergence, not by a participant. Across
 // rtol 1e-10 to 1e-12 and all six integrators, the 200 s altitude, speed and pitch of atmos_17
 // stay within 0.1 m, 2e-3 m/s and 5e-5 deg of one another (max - min over all 18 runs). The
-// README quotes the spreads this test records. The issue asks this from rtol 1e-9; since step
-// selection no longer follows the output grid, CVODE's BDF and Adams at 1e-9 land 0.14 m from
-// the rest, so 1e-9 is left out and the README says so.
+// README quotes the spreads this test records. The issue asks this from rtol 1e-9, where the
+// 200 s altitude still carries about a decimetre of integration error (the pitch rate left by
+// the stage-1 burn, amplified by the stage-2 burn): scripts/rocket_convergence.py measures it
+// and models/vehicles/twostage.md explains it, so 1e-9 is left out.
 #include <gtest/gtest.h>
 
 #include <algorithm>
