@@ -33,7 +33,8 @@ endfunction()
 
 gnomon_sources_of(gnomon_dml dml_sources)
 gnomon_add_fuzzer(fuzz_dml SOURCES ${dml_sources} LIBS LibXml2::LibXml2 ${QHULL_R_LIBRARY})
-gnomon_add_fuzzer(fuzz_case_file SOURCES ${PROJECT_SOURCE_DIR}/scenario/case_file.cpp)
+gnomon_add_fuzzer(fuzz_case_file SOURCES ${PROJECT_SOURCE_DIR}/scenario/case_file.cpp
+                                         ${PROJECT_SOURCE_DIR}/scenario/case_schema.cpp)
 gnomon_add_fuzzer(fuzz_csv SOURCES ${PROJECT_SOURCE_DIR}/validation/table.cpp)
 
 # About a minute per target from the committed seeds, on a scratch copy so the committed corpus

@@ -1,5 +1,7 @@
-// libFuzzer target for the case-file reader: CaseFile::parse, then every typed accessor a case
-// builder would use, driven by the keys the input itself contains. Building the whole case
+// libFuzzer target for the case-file reader: CaseFile::parse, the schema check every case goes
+// through before its sections are read, then every typed accessor a case builder would use,
+// driven by the keys the input itself contains. The accessors run whether or not the schema
+// accepts the input, so that they stay robust on their own. Building the whole case
 // (load_case) is left out: it loads DAVE-ML models and vehicles, which would cut the rate
 // tenfold and is covered by fuzz_dml and the CLI tests.
 #include <cstddef>
@@ -10,6 +12,7 @@
 
 #include "fuzz/fuzz_check.hpp"
 #include "scenario/case_file.hpp"
+#include "scenario/case_schema.hpp"
 
 namespace {
 
@@ -64,6 +67,7 @@ std::size_t count_tokens(const std::string& value) {
 }
 
 void exercise(const CaseFile& cf) {
+  expect_case_error_or_success([&] { gnomon::runner::check_case_schema(cf); });
   for (const std::string section :
        {"case", "initial", "environment", "vehicle", "solver", "event"}) {
     for (const std::string& name : cf.section_names(section)) {
