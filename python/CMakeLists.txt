@@ -53,3 +53,10 @@ add_test(NAME python.install
                  ${CMAKE_CURRENT_BINARY_DIR}/install_work ${Python3_EXECUTABLE}
                  ${GNOMON_PYTHON_INSTALL_DIR})
 set_tests_properties(python.install PROPERTIES LABELS "python;install" TIMEOUT 600)
+# The timings quoted in docs/python.md: their commands still run and print the same shape
+# (numbers masked; scripts/readme_outputs.py). The figures are never asserted.
+add_test(NAME python.docs_timings
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/readme_outputs.py
+                 --build ${PROJECT_BINARY_DIR} --kind timing --check
+                 ${PROJECT_SOURCE_DIR}/docs/python.md)
+set_tests_properties(python.docs_timings PROPERTIES LABELS python TIMEOUT 600)

@@ -23,6 +23,19 @@ add_test(NAME readme.outputs
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/readme_outputs.py
                  --build ${PROJECT_BINARY_DIR} --check ${PROJECT_SOURCE_DIR}/README.md)
 set_tests_properties(readme.outputs PROPERTIES TIMEOUT 300)
+add_test(NAME docs.outputs
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/readme_outputs.py
+                 --build ${PROJECT_BINARY_DIR} --check ${PROJECT_SOURCE_DIR}/docs/atmosphere.md)
+# The timings quoted in README.md and docs/ come from the benchmark commands beside them: this
+# runs each command and compares its output with every number masked, so a quote cannot outlive
+# its command or the shape of what it prints. The figures themselves are never asserted; the
+# Python ones are checked in python/CMakeLists.txt.
+add_test(NAME docs.timings
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/readme_outputs.py
+                 --build ${PROJECT_BINARY_DIR} --kind timing --check
+                 ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/planets.md
+                 ${PROJECT_SOURCE_DIR}/docs/atmosphere.md)
+set_tests_properties(docs.outputs docs.timings PROPERTIES TIMEOUT 300)
 add_test(NAME cli.set_option
          COMMAND ${CMAKE_COMMAND} -E env GNOMON=$<TARGET_FILE:gnomon>
                  bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_set.sh)
