@@ -1,9 +1,12 @@
 #!/usr/bin/python3
 """How far our trajectory is from each participant on one column: max |ours - theirs| over the
 0.1 s grid up to the common end, and where. Used for the README's statements about which
-participant a case tracks.
+participant a case tracks. With --at, the values themselves at the times given instead (ours
+and each participant's, in NASA units), which docs/validation.md quotes.
 
-Usage: scripts/participant_distance.py CASE COLUMN [--build DIR]
+Usage: scripts/participant_distance.py CASE COLUMN [--at T,T,...] [--set SECTION.KEY=VALUE ...]
+                                       [--build DIR]
+--set is passed to `gnomon run` (an alternative convention, for example).
 """
 import argparse
 import csv
@@ -29,11 +32,29 @@ def rows(path):
     return out
 
 
+def print_values(a, ours, parts):
+    times = [float(t) for t in a.at.split(",")]
+    label = f" ({', '.join(a.set)})" if a.set else ""
+    print(f"{a.case} {a.column}{label}:")
+    print("  t [s]  " + "".join(f"{name:>20}" for name in ["ours"] + list(parts)))
+    for t in times:
+        k = round(t * 10)
+        cells = []
+        for r in [ours] + list(parts.values()):
+            value = r.get(k, {}).get(a.column)
+            # As written: a participant's own digits are part of what is compared.
+            cells.append(f"{value.strip():>20}" if value not in (None, "") else f"{'-':>20}")
+        print(f"  {t:<6g} " + "".join(cells))
+    return 0
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("case")
     ap.add_argument("column")
     ap.add_argument("--build", default=os.environ.get("GNOMON_BUILD_DIR", str(ROOT / "build")))
+    ap.add_argument("--at", help="comma-separated times [s] on the 0.1 s grid")
+    ap.add_argument("--set", action="append", default=[], help="passed to gnomon run")
     a = ap.parse_args()
     number = a.case.split("_", 1)[1]
     files = sorted(glob.glob(str(ROOT / f"validation/reference/Atmos_{number}_*/*.csv")))
@@ -42,10 +63,13 @@ def main():
         return 2
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "ours.csv"
-        subprocess.run([str(Path(a.build) / "gnomon"), "run", a.case, "-q", "--output", str(out)],
-                       check=True, stdout=subprocess.DEVNULL)
+        overrides = [arg for v in a.set for arg in ("--set", v)]
+        subprocess.run([str(Path(a.build) / "gnomon"), "run", a.case, "-q", "--output", str(out)]
+                       + overrides, check=True, stdout=subprocess.DEVNULL)
         ours = rows(out)
     parts = {Path(f).stem.split("_")[-2] + "_" + Path(f).stem.split("_")[-1]: rows(f) for f in files}
+    if a.at:
+        return print_values(a, ours, parts)
     end = min(max(p) for p in parts.values())
     print(f"{a.case} {a.column}: max |ours - participant| on the 0.1 s grid to {end / 10:g} s")
     for name, p in parts.items():
