@@ -282,7 +282,8 @@ TEST(Compare, WindowedRatioAndInsideFractionUseTheFloor) {
   const Table ours =
       make_table("gnomon", 0.1, 1.0,
                  {{"altitudeMsl_ft", [](double t) { return t < 0.45 ? 100.0004 : 99.9994; }}});
-  const auto& c = column(compare("synthetic", ours, parts), "altitudeMsl_ft");
+  const Report report = compare("synthetic", ours, parts);
+  const auto& c = column(report, "altitudeMsl_ft");
   EXPECT_NEAR(c.r, 0.6, 1e-9);    // 6e-4 / 1e-3
   EXPECT_NEAR(c.r_w, 0.6, 1e-9);  // the same floor
   // Within +-5e-4 ft of 100: the first five points.
@@ -296,7 +297,8 @@ TEST(Compare, InsideFractionCountsPointsWithinMinMax) {
   // 0, 0.5, 2 -> [0, 2]. Ours 1.9 for t < 0.35 s (4 points), 2.1 after (7 points).
   const Table ours =
       make_table("gnomon", 0.1, 1.0, {{"mach", [](double t) { return t < 0.35 ? 1.9 : 2.1; }}});
-  const auto& c = column(compare("synthetic", ours, parts), "mach");
+  const Report report = compare("synthetic", ours, parts);
+  const auto& c = column(report, "mach");
   EXPECT_NEAR(c.inside_fraction, 4.0 / 11.0, 1e-12);
   EXPECT_NEAR(c.r, 1.6 / 2.0, 1e-12);  // |2.1 - median 0.5| / spread 2
 }
