@@ -29,7 +29,7 @@ add_test(NAME docs.outputs
                  ${PROJECT_SOURCE_DIR}/docs/validation.md ${PROJECT_SOURCE_DIR}/docs/harness.md
                  ${PROJECT_SOURCE_DIR}/docs/planets.md ${PROJECT_SOURCE_DIR}/docs/views.md
                  ${PROJECT_SOURCE_DIR}/models/trim/README.md
-                 ${PROJECT_SOURCE_DIR}/solvers/README.md)
+                 ${PROJECT_SOURCE_DIR}/solvers/README.md ${PROJECT_SOURCE_DIR}/validation/README.md)
 # The timings quoted in README.md and docs/ come from the benchmark commands beside them: this
 # runs each command and compares its output with every number masked, so a quote cannot outlive
 # its command or the shape of what it prints. The figures themselves are never asserted; the
