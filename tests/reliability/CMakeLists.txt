@@ -28,9 +28,15 @@ target_link_libraries(csv_rows_test PRIVATE gnomon_validation GTest::gtest_main)
 gtest_discover_tests(csv_rows_test TEST_PREFIX reliability.)
 
 foreach(script IN ITEMS determinism interrupt output_safety cli_limits malformed_inputs)
+  # The malformed-input table of docs/reliability.md is this script's output: checked here, at no
+  # extra run.
+  set(args "")
+  if(script STREQUAL "malformed_inputs")
+    set(args --check-doc ${PROJECT_SOURCE_DIR}/docs/reliability.md)
+  endif()
   add_test(NAME reliability.${script}
            COMMAND ${CMAKE_COMMAND} -E env GNOMON=$<TARGET_FILE:gnomon>
-                   bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh)
+                   bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh ${args})
   # A lost SIGINT would leave the interrupt test waiting on a minute-long run, not forever.
   set_tests_properties(reliability.${script} PROPERTIES TIMEOUT 600)
 endforeach()

@@ -1,9 +1,14 @@
 # One malformed input of each kind Gnomon reads, and what it answers: one line on stderr, the
 # documented exit status, no output file. `--markdown` prints the rows of the table in
-# docs/reliability.md instead of ok lines, so the table is regenerated, not retyped.
+# docs/reliability.md instead of ok lines, so the table is regenerated, not retyped;
+# `--check-doc FILE` runs the checks and also fails when FILE's table differs from those rows.
+root=$(cd "$(dirname "$0")/../.." && pwd)
 source "$(dirname "$0")/lib.sh"
 markdown=0
+doc=
 [ "${1:-}" = "--markdown" ] && markdown=1
+if [ "${1:-}" = "--check-doc" ]; then doc=${2:?--check-doc needs a file}; fi
+rows=
 
 # try AREA KIND STATUS PATTERN ARGS...: like expect_error, and a table row.
 try() {
@@ -19,9 +24,13 @@ try() {
   if [ -n "$(ls -A out 2>/dev/null | grep -v "\.partial$")" ]; then
     fail "$kind: left output: $(ls out)"; return
   fi
+  # Double backticks: some answers quote `gnomon list` themselves. The source folder the binary
+  # names (a model path) is written <source>, so the table does not depend on the checkout.
+  local row
+  row=$(printf '| %s | %s | ``gnomon %s`` | ``%s`` | %s |' "$area" "$kind" "$*" "${err//"$root"/<source>}" "$rc")
+  rows+="$row"$'\n'
   if [ "$markdown" -eq 1 ]; then
-    # Double backticks: some answers quote `gnomon list` themselves.
-    printf '| %s | %s | ``gnomon %s`` | ``%s`` | %s |\n' "$area" "$kind" "$*" "$err" "$rc"
+    printf '%s\n' "$row"
   else
     ok "$kind -> $rc: $err"
   fi
@@ -162,8 +171,20 @@ try "command line" "unknown case" 2 'atmos_99: no bundled case of that name' run
 try "command line" "output over 2e7 rows" 2 'end time / output interval would write more than 2e7 rows' run atmos_01 --end 1e9
 try "command line" "output folder is a regular file" 2 'blocker/x.csv: cannot write: blocker is not a directory' run atmos_01 -o blocker/x.csv
 try "command line" "output path is a folder" 2 'adir: is a directory' run atmos_01 -o adir
+try "command line" "event log folder is a regular file" 2 'blocker/e.csv: cannot write: blocker is not a directory' run atmos_01 -o out/ev.csv --events blocker/e.csv
 try "command line" "tolerances no solver can meet" 1 'atmos_02: cvode-bdf: CVode failed at t = 0: .*CV_TOO_MUCH_ACC' run atmos_02 --rtol 1e-30 --atol 1e-30 -o out/acc.csv
 rm -f out/acc.csv.partial
 try "command line" "solver fails part of the way" 1 'atmos_02: arkode-erk: ERKStepEvolve failed at t = [0-9.]+: .*rows so far kept in out/two.csv.partial' run atmos_02 --solver arkode-erk --dt 20 -o out/two.csv
 rm -f out/two.csv.partial
+
+# The table in the doc: the rows after its header and separator, up to the first other line.
+if [ -n "$doc" ]; then
+  quoted=$(awk '/^\| input \| malformed how \|/ {on = 1; getline; next} on && !/^\|/ {exit} on' "$doc")
+  if [ "$quoted" != "${rows%$'\n'}" ]; then
+    fail "$doc: the malformed-input table differs from what this build answers (regenerate it with --markdown):"
+    diff <(printf '%s\n' "$quoted") <(printf '%s' "$rows")
+  else
+    ok "$doc: the table matches"
+  fi
+fi
 finish
