@@ -29,6 +29,7 @@ LAYERS = [
     ("validation/", 4),
     ("views/", 4),
     ("montecarlo/", 4),
+    ("linearize/", 4),
     ("apps/", 5),
     ("python/", 5),
 ]

@@ -48,38 +48,6 @@ const std::vector<ColumnDef>& nasa_columns() {
   return cols;
 }
 
-void fill_nasa_columns(double t, const eom::Snapshot<double>& s, std::span<double> v) {
-  const auto& fc = s.condition;
-  const auto& air = fc.air;
-  std::size_t i = 0;
-  const auto put3 = [&](const Vec3<double>& x) {
-    v[i++] = x.x();
-    v[i++] = x.y();
-    v[i++] = x.z();
-  };
-  v[i++] = t;
-  put3(s.r_eci);
-  put3(s.r_ecef);
-  put3(s.v_eci);
-  put3(s.v_rel_ned);
-  v[i++] = fc.position.altitude_m;
-  v[i++] = fc.position.longitude_rad;
-  v[i++] = fc.position.latitude_rad;
-  v[i++] = s.gravitation_eci.norm();
-  put3(fc.euler_rad);
-  put3(fc.omega_body_wrt_eci_rad_s);
-  v[i++] = -s.v_rel_ned.z();
-  v[i++] = air.speed_of_sound_m_s;
-  v[i++] = air.density_kg_m3;
-  v[i++] = air.pressure_Pa;
-  v[i++] = air.temperature_K;
-  put3(s.loads.aero_force_N);
-  put3(s.loads.aero_moment_Nm);
-  v[i++] = air.mach;
-  v[i++] = air.dynamic_pressure_Pa;
-  v[i++] = air.true_airspeed_m_s;
-}
-
 std::vector<std::string> column_names(UnitSystem units, const std::vector<std::string>& extra) {
   std::vector<std::string> names;
   for (const auto& c : nasa_columns()) {

@@ -167,37 +167,76 @@ void add_turbulence_noise(events::RunLoop& loop, const environment::Turbulence& 
 
 }  // namespace
 
-RunSummary run(const Scenario& sc, const RowSink& sink) {
-  const auto start = std::chrono::steady_clock::now();
-  const models::Vehicle& vehicle = *sc.vehicle;
-  models::VehicleRunState state = vehicle.make_run_state(sc.vehicle_parameters);
-  std::vector<double> y0 = eom::initial_state(sc.initial, vehicle, sc.environment.planet);
-  const environment::Turbulence& turbulence = sc.environment.turbulence;
-  const std::size_t turbulence_offset = y0.size();
-  if (turbulence.active()) {
-    const auto x0 = environment::dryden_initial_states(turbulence);
+std::vector<double> initial_state(const Scenario& sc) {
+  std::vector<double> y0 = eom::initial_state(sc.initial, *sc.vehicle, sc.environment.planet);
+  if (sc.environment.turbulence.active()) {
+    const auto x0 = environment::dryden_initial_states(sc.environment.turbulence);
     y0.insert(y0.end(), x0.begin(), x0.end());
   }
+  return y0;
+}
+
+events::RunResult run_states(const Scenario& sc, double t0, std::span<const double> y0,
+                             models::VehicleRunState& state, const StateObserver& observer) {
+  const models::Vehicle& vehicle = *sc.vehicle;
+  const environment::Turbulence& turbulence = sc.environment.turbulence;
   // The method's default step limit (Radau IIA: 0.1 s, for its low-order dense output) is the
   // registry's, and does not depend on the rows kept.
   const solvers::IntegratorOptions options = solvers::with_output_policy(sc.solver);
   events::RunLoop loop(options, make_system(sc.environment, sc.vehicle, state));
-  for (const auto& ev : sc.time_events) loop.add_time_event(command_event(ev, vehicle, state));
+  for (const auto& ev : sc.time_events) {
+    // Those before t0 are already in the run's parameters.
+    if (ev.t_s >= t0) loop.add_time_event(command_event(ev, vehicle, state));
+  }
   add_vehicle_events(loop, vehicle, state);
   add_stop_events(loop, sc, state);
-  if (turbulence.active()) add_turbulence_noise(loop, turbulence, turbulence_offset);
+  if (turbulence.active()) {
+    add_turbulence_noise(loop, turbulence, eom::kRigidBodyStates + vehicle.num_vehicle_states());
+  }
   events::RunOptions ro;
-  ro.t0 = 0.0;
+  ro.t0 = t0;
   ro.t_end = sc.end_time_s;
   ro.output_interval = sc.output_interval_s;
+  return loop.run(ro, y0, [&](double t, std::span<const double> y, bool is_event) {
+    if (!is_event) observer(t, y, state);
+  });
+}
+
+StateAt state_at(const Scenario& sc, double t_s) {
+  StateAt at;
+  at.t_s = t_s;
+  at.y = initial_state(sc);
+  at.parameters = sc.vehicle_parameters;
+  if (t_s == 0.0) return at;
+  Scenario to_t = sc;
+  to_t.end_time_s = t_s;
+  models::VehicleRunState state = sc.vehicle->make_run_state(sc.vehicle_parameters);
+  const events::RunResult r =
+      run_states(to_t, 0.0, at.y, state,
+                 [](double, std::span<const double>, const models::VehicleRunState&) {});
+  if (r.stopped) {
+    throw std::invalid_argument("the run stops at t = " + std::to_string(r.t_final) + " s (" +
+                                r.stop_reason + "), before t = " + std::to_string(t_s) + " s");
+  }
+  at.y = r.y_final;
+  at.parameters = state.parameters;
+  return at;
+}
+
+RunSummary run(const Scenario& sc, const RowSink& sink) {
+  const auto start = std::chrono::steady_clock::now();
+  const models::Vehicle& vehicle = *sc.vehicle;
+  models::VehicleRunState state = vehicle.make_run_state(sc.vehicle_parameters);
+  const std::vector<double> y0 = initial_state(sc);
   std::vector<double> row(num_output_columns(vehicle)), ydot;
   RunSummary summary;
-  summary.result = loop.run(ro, y0, [&](double t, std::span<const double> y, bool is_event) {
-    if (is_event) return;
-    output_row(sc.environment, vehicle, state, t, y, row, ydot);
-    sink(row);
-    ++summary.rows;
-  });
+  summary.result = run_states(
+      sc, 0.0, y0, state,
+      [&](double t, std::span<const double> y, const models::VehicleRunState& run_state) {
+        output_row(sc.environment, vehicle, run_state, t, y, row, ydot);
+        sink(row);
+        ++summary.rows;
+      });
   summary.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;

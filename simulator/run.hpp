@@ -25,6 +25,29 @@ using RowSink = std::function<void(std::span<const double> row_si)>;
 // handed over.
 RunSummary run(const Scenario& scenario, const RowSink& sink);
 
+// The full state a run starts from: the rigid body, the vehicle's states, and the turbulence
+// filters' when turbulence is on.
+std::vector<double> initial_state(const Scenario& scenario);
+
+// Called at every output time with the state and the run's parameters there.
+using StateObserver =
+    std::function<void(double t, std::span<const double> y, const models::VehicleRunState& run)>;
+
+// The run loop from (t0, y0) to the scenario's end time, `state` holding the parameters the
+// events before t0 left (so the time events before t0 are not applied again). What run() does
+// without the rows; studies that need states (linearize/) use it.
+events::RunResult run_states(const Scenario& scenario, double t0, std::span<const double> y0,
+                             models::VehicleRunState& state, const StateObserver& observer);
+
+// The state at t_s on the scenario's trajectory from t = 0 and the run's parameters there.
+// Throws std::invalid_argument when a stop condition ends the run before t_s.
+struct StateAt {
+  double t_s = 0.0;
+  std::vector<double> y;
+  std::vector<double> parameters;
+};
+StateAt state_at(const Scenario& scenario, double t_s);
+
 // The right-hand side, exact AD Jacobian and structural pattern for the solvers, for one run's
 // state (which must outlive the system).
 solvers::OdeSystem make_system(const eom::Environment& env,

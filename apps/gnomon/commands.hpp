@@ -14,6 +14,7 @@ int cmd_converge(const std::vector<std::string>& args);
 int cmd_bench(const std::vector<std::string>& args);
 int cmd_dml(const std::vector<std::string>& args);
 int cmd_trim(const std::vector<std::string>& args);
+int cmd_linearize(const std::vector<std::string>& args);
 int cmd_help(const std::vector<std::string>& args);
 int cmd_mc(const std::vector<std::string>& args);
 

@@ -18,6 +18,7 @@ commands:
   converge CASE   convergence study over fixed steps or tolerances (table, CSV, plot)
   bench           wall time, work and accuracy of cases x solvers x tolerances
   trim CASE       trim the F-16 for level flight at the case's initial point
+  linearize CASE  A, B, C, D and the modes about the trim or a point of the run
   mc CASE --runs N   Monte Carlo batch under dispersions (HDF5 and CSV summary)
   dml SUBCOMMAND  check, evaluate or describe DAVE-ML model files
   help [TOPIC]    this text; `gnomon help case-file` lists every case-file key
@@ -57,6 +58,7 @@ int main(int argc, char** argv) {
     if (cmd == "list") return gnomon::cli::cmd_list(args);
     if (cmd == "dml") return gnomon::cli::cmd_dml(args);
     if (cmd == "trim") return gnomon::cli::cmd_trim(args);
+    if (cmd == "linearize") return gnomon::cli::cmd_linearize(args);
     if (cmd == "mc") return gnomon::cli::cmd_mc(args);
     std::cerr << "gnomon: unknown command \"" << cmd << "\" (see gnomon --help)\n";
     return 2;

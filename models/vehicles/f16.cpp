@@ -131,13 +131,29 @@ F16Controls<T> F16::controls(const FlightCondition<T>& fc, const T& long_stick_t
   in.reference_alpha_rad = p[f16::kReferenceAlpha];
   in.reference_pitch_rad = p[f16::kReferencePitch];
   in.reference_keas_m_s = p[f16::kReferenceKeas];
+  F16Controls<T> u;
   if constexpr (std::is_same_v<T, double>) {
-    return control_.evaluate(in, static_cast<F16Scratch&>(*fc.run->scratch).control);
+    u = control_.evaluate(in, static_cast<F16Scratch&>(*fc.run->scratch).control);
   } else {
     const std::vector<double> start = control_.initial_values();
     std::vector<T> w(start.begin(), start.end());
-    return control_.evaluate(in, w);
+    u = control_.evaluate(in, w);
   }
+  if (!fc.input_increments.empty()) {
+    const auto& du = fc.input_increments;
+    u.elevator_deg += du[0];
+    u.aileron_deg += du[1];
+    u.rudder_deg += du[2];
+    u.power_lever_pct += 100.0 * du[3];  // F16_control: PWR = 100 throttle
+  }
+  return u;
+}
+
+std::vector<LinearInput> F16::linear_inputs() const {
+  return {{"elevator", "deg", "elevator deflection, + trailing edge down"},
+          {"aileron", "deg", "aileron deflection, + left wing down"},
+          {"rudder", "deg", "rudder deflection, + trailing edge left"},
+          {"throttle", "1", "throttle fraction 0..1 (power lever angle / 100 %)"}};
 }
 
 template <class T>

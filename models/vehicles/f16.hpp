@@ -103,6 +103,11 @@ class F16 : public VehicleBase<F16> {
   std::vector<double> initial_parameters() const override;
   std::unique_ptr<VehicleScratch> make_scratch() const override;
 
+  // Elevator, aileron and rudder [deg] and throttle [fraction], added to what the control law
+  // commands: with SAS and autopilot off, the airframe's own inputs; with them on, inputs at
+  // the actuators, the loop-breaking point of the closed loop.
+  std::vector<LinearInput> linear_inputs() const override;
+
   std::vector<std::string> extra_column_names() const override;
   void extra_columns(const FlightCondition<double>& fc, std::span<double> values) const override;
 

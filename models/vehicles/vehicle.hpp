@@ -69,6 +69,16 @@ struct FlightCondition {
   Vec3<T> omega_body_wrt_eci_rad_s;  // p, q, r relative to inertial space
   Vec3<T> omega_body_wrt_ned_rad_s;  // p, q, r relative to the local NED frame
   AirData<T> air;
+  // Linearisation only (linearize/): increments added to the vehicle's control inputs, in the
+  // order and units of Vehicle::linear_inputs(). Empty in every run, where they cost nothing.
+  std::span<const T> input_increments;
+};
+
+// A control input a linear model can take (the B and D columns): name and unit.
+struct LinearInput {
+  std::string name;
+  std::string unit;
+  std::string description;
 };
 
 // Forces and moments in body axes; moments about the current CM.
@@ -149,6 +159,10 @@ class Vehicle {
     return VehicleRunState{std::move(parameters), make_scratch()};
   }
   VehicleRunState make_run_state() const { return make_run_state(initial_parameters()); }
+
+  // The inputs of the vehicle's linear model, added where the control law's outputs enter the
+  // airframe (FlightCondition::input_increments). Empty: the vehicle has no control inputs.
+  virtual std::vector<LinearInput> linear_inputs() const { return {}; }
 
   // Extra output columns after NASA's (controls, mass, ...), in SI; name with unit suffix.
   virtual std::vector<std::string> extra_column_names() const { return {}; }

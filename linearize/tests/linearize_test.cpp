@@ -1,0 +1,199 @@
+// The F-16 of case 11 linearised about its trim: A, B (and C, D for output columns) against
+// central finite differences of the nonlinear model, the kinematic entries against their closed
+// forms, a perturbation flown nonlinearly against the linear model (second order), bad names.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "linearize/linear_model.hpp"
+#include "linearize/response.hpp"
+#include "scenario/scenario_builder.hpp"
+
+namespace gnomon::linearize {
+namespace {
+
+struct Case11 {
+  simulator::Scenario scenario = runner::load_case("atmos_11");
+  OperatingPoint point = operating_point(scenario, 0.0);
+  FlightModel model{scenario.environment, scenario.vehicle, point.t_s, point.parameters};
+};
+
+const Case11& case11() {
+  static const Case11 c;
+  return c;
+}
+
+// Central-difference steps, one per state and input. Truncation is h^2 f''' / (6 f') relative
+// and rounding about eps |f| / h. Latitude and longitude: 5e-4 rad (3 km): the loads vary with
+// them on the scale of the Earth's radius (truncation ~1e-7), while the position, some 6e6 m,
+// rounds to 1e-9 m in every evaluation, which a smaller step would divide by less. Attitude
+// 1e-5 rad, altitude 0.03 m, velocity 2e-3 m/s of 170 m/s, rates 1e-7 rad/s, surfaces 1e-5 deg,
+// throttle 1e-6.
+std::vector<double> fd_steps(const std::vector<double>& x, std::size_t inputs) {
+  std::vector<double> h = {5e-4, 5e-4, 0.03, 2e-3, 2e-3, 2e-3, 1e-5, 1e-5, 1e-5, 1e-7, 1e-7, 1e-7};
+  for (std::size_t i = h.size(); i < x.size(); ++i) h.push_back(1e-3);
+  for (std::size_t i = 0; i < inputs; ++i) h.push_back(i == 3 ? 1e-6 : 1e-5);
+  return h;
+}
+
+Eigen::MatrixXd finite_differences(const FlightModel& m, const std::vector<double>& x0,
+                                   const std::vector<double>& u0) {
+  const std::size_t nx = x0.size(), nu = u0.size(), nc = m.num_columns();
+  const std::vector<double> h = fd_steps(x0, nu);
+  Eigen::MatrixXd fd(static_cast<Eigen::Index>(nx + nc), static_cast<Eigen::Index>(nx + nu));
+  for (std::size_t j = 0; j < nx + nu; ++j) {
+    std::vector<double> rows[2];
+    for (int side = 0; side < 2; ++side) {
+      std::vector<double> x = x0, u = u0;
+      const double step = side == 0 ? h[j] : -h[j];
+      (j < nx ? x[j] : u[j - nx]) += step;
+      std::vector<double> xdot(nx), cols(nc);
+      m.evaluate(x, u, xdot, cols);
+      rows[side] = xdot;
+      rows[side].insert(rows[side].end(), cols.begin(), cols.end());
+    }
+    for (std::size_t i = 0; i < nx + nc; ++i) {
+      fd(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
+          (rows[0][i] - rows[1][i]) / (2.0 * h[j]);
+    }
+  }
+  return fd;
+}
+
+// |exact - fd| <= 1e-6 |exact| + 1e-9 * (the row's largest |entry|), entry by entry.
+void expect_agree(const Eigen::MatrixXd& exact, const Eigen::MatrixXd& fd, Eigen::Index first_row,
+                  Eigen::Index rows) {
+  for (Eigen::Index i = first_row; i < first_row + rows; ++i) {
+    const double scale = exact.row(i).cwiseAbs().maxCoeff();
+    for (Eigen::Index j = 0; j < exact.cols(); ++j) {
+      EXPECT_LE(std::abs(exact(i, j) - fd(i, j)), 1e-6 * std::abs(exact(i, j)) + 1e-9 * scale)
+          << "row " << i << " column " << j << ": exact " << exact(i, j) << " fd " << fd(i, j);
+    }
+  }
+}
+
+TEST(Linearize, StateAndInputJacobianMatchesCentralDifferences) {
+  const Case11& c = case11();
+  const std::vector<double> x0 = flight_states_at(c.model, c.point);
+  const std::vector<double> u0(c.model.num_inputs(), 0.0);
+  const Eigen::MatrixXd exact = c.model.jacobian(x0, u0);
+  const Eigen::MatrixXd fd = finite_differences(c.model, x0, u0);
+  expect_agree(exact, fd, 0, static_cast<Eigen::Index>(x0.size()));
+}
+
+TEST(Linearize, OutputColumnJacobianMatchesCentralDifferences) {
+  const Case11& c = case11();
+  const std::vector<double> x0 = flight_states_at(c.model, c.point);
+  const std::vector<double> u0(c.model.num_inputs(), 0.0);
+  const Eigen::MatrixXd exact = c.model.jacobian(x0, u0);
+  const Eigen::MatrixXd fd = finite_differences(c.model, x0, u0);
+  const auto nx = static_cast<Eigen::Index>(x0.size());
+  // Every column but time (row nx), whose derivative is zero by construction.
+  expect_agree(exact, fd, nx + 1, static_cast<Eigen::Index>(c.model.num_columns()) - 1);
+}
+
+// h' = -v_D = u sin(theta) - v sin(phi) cos(theta) - w cos(phi) cos(theta); theta' = q cos(phi)
+// - r sin(phi) + (NED's rate); phi' = p + ...: closed forms of the kinematic rows at the trim.
+TEST(Linearize, KinematicRowsHaveTheirClosedForms) {
+  const Case11& c = case11();
+  const LinearModel lm = linearize(c.model, c.point, {});
+  const double th = lm.x0[kTheta], ph = lm.x0[kPhi];
+  EXPECT_NEAR(lm.A(kAltitude, kU), std::sin(th), 1e-14);
+  EXPECT_NEAR(lm.A(kAltitude, kW), -std::cos(ph) * std::cos(th), 1e-14);
+  EXPECT_NEAR(lm.A(kTheta, kQ), std::cos(ph), 1e-14);
+  EXPECT_NEAR(lm.A(kPhi, kP), 1.0, 1e-14);
+  EXPECT_NEAR(lm.A(kPsi, kR), std::cos(ph) / std::cos(th), 1e-14);
+  // Surfaces do not move the position or the attitude directly.
+  EXPECT_EQ(lm.B.topRows(3).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(lm.B.middleRows(kPhi, 3).cwiseAbs().maxCoeff(), 0.0);
+  ASSERT_EQ(lm.inputs.size(), 4u);
+  EXPECT_EQ(lm.inputs[0].name, "elevator");
+  // Nose-down pitching moment from trailing edge down elevator, more thrust speeds up.
+  EXPECT_LT(lm.B(kQ, 0), 0.0);
+  EXPECT_GT(lm.B(kU, 3), 0.0);
+}
+
+TEST(Linearize, SelectionKeepsRowsAndColumnsInOrder) {
+  const Case11& c = case11();
+  const LinearModel all = linearize(c.model, c.point, {});
+  Selection sel;
+  sel.states = {"theta", "q", "u", "w"};
+  sel.inputs = {"elevator"};
+  sel.outputs = {"altitudeRateWrtMsl_ft_min", "q"};
+  const LinearModel lm = linearize(c.model, c.point, sel);
+  ASSERT_EQ(lm.A.rows(), 4);
+  EXPECT_EQ(lm.A(0, 1), all.A(kTheta, kQ));
+  EXPECT_EQ(lm.B(1, 0), all.B(kQ, 0));
+  // The climb-rate column is -v_D, so its row is the altitude row of A in ft/min, reached
+  // through the output columns rather than the flight-state rates.
+  const double ft_min = 0.3048 / 60.0;
+  for (int j = 0; j < 4; ++j) {
+    const std::size_t k[] = {kTheta, kQ, kU, kW};
+    EXPECT_NEAR(lm.C(0, j), all.A(kAltitude, static_cast<Eigen::Index>(k[j])) / ft_min,
+                1e-12 * std::abs(lm.C(0, j)) + 1e-12);
+  }
+  EXPECT_EQ(lm.outputs[0].unit, "ft_min");
+  EXPECT_EQ(lm.z0[1], all.x0[kQ]);
+  EXPECT_EQ(lm.C(1, 1), 1.0);
+  EXPECT_EQ(lm.D(1, 0), 0.0);
+}
+
+TEST(Linearize, UnknownNamesAreErrorsNamingTheOption) {
+  const Case11& c = case11();
+  for (const char* option : {"--states", "--inputs", "--outputs"}) {
+    Selection sel;
+    (option[2] == 's' ? sel.states : option[2] == 'i' ? sel.inputs : sel.outputs) = {"nope"};
+    try {
+      linearize(c.model, c.point, sel);
+      ADD_FAILURE() << option << " nope was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(std::string(option) + ": unknown", 0), 0u) << e.what();
+    }
+  }
+  EXPECT_THROW(operating_point(c.scenario, 181.0), std::invalid_argument);
+  EXPECT_THROW(operating_point(c.scenario, std::nan("")), std::invalid_argument);
+  EXPECT_THROW(operating_point(c.scenario, -1.0), std::invalid_argument);
+}
+
+// The nonlinear response minus the linear one is second order in the perturbation: halving the
+// perturbation divides the largest error (over 4 s, each state scaled by its largest linear
+// deviation) by about 4.
+TEST(Linearize, PerturbationAgreesToSecondOrder) {
+  const Case11& c = case11();
+  const LinearModel lm = linearize(c.model, c.point, {});
+  Eigen::VectorXd dx = Eigen::VectorXd::Zero(lm.x0.size());
+  dx[kU] = 0.5;      // m/s
+  dx[kW] = 0.25;     // m/s
+  dx[kV] = 0.25;     // m/s
+  dx[kQ] = 0.005;    // rad/s
+  dx[kP] = 0.005;    // rad/s
+  dx[kPhi] = 0.005;  // rad
+  // Each state's error over its largest linear deviation at the full size, so the sizes do not
+  // change with the perturbation and the ratio shows the order.
+  const Response full = response(c.scenario, c.point, lm, dx, 4.0);
+  const Eigen::VectorXd size = full.linear.cwiseAbs().colwise().maxCoeff().transpose();
+  const auto error = [&](double scale) {
+    const Response r = scale == 1.0 ? full : response(c.scenario, c.point, lm, scale * dx, 4.0);
+    double worst = 0.0;
+    for (Eigen::Index i = 0; i < r.linear.cols(); ++i) {
+      if (size[i] == 0.0) continue;
+      const double e = (r.nonlinear.col(i) - r.linear.col(i)).cwiseAbs().maxCoeff() / size[i];
+      if (i == 2)
+        for (Eigen::Index k = 0; k < r.linear.rows(); k += 5)
+          std::printf("DBG %g t %g nl %.9g lin %.9g diff/s2 %.6g\n", scale, r.times_s[k],
+                      r.nonlinear(k, i), r.linear(k, i),
+                      (r.nonlinear(k, i) - r.linear(k, i)) / (scale * scale));
+      worst = std::max(worst, e);
+    }
+    return worst;
+  };
+  const double e1 = error(1.0), e2 = error(0.5), e3 = error(0.25);
+  EXPECT_LT(e1, 0.05);  // and small: the linear model follows the nonlinear one
+  EXPECT_NEAR(e1 / e2, 4.0, 0.4) << e1 << " " << e2;
+  EXPECT_NEAR(e2 / e3, 4.0, 0.4) << e2 << " " << e3;
+}
+
+}  // namespace
+}  // namespace gnomon::linearize
