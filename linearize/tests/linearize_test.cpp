@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <vector>
 
 #include "linearize/linear_model.hpp"
@@ -158,18 +157,19 @@ TEST(Linearize, UnknownNamesAreErrorsNamingTheOption) {
 }
 
 // The nonlinear response minus the linear one is second order in the perturbation: halving the
-// perturbation divides the largest error (over 4 s, each state scaled by its largest linear
-// deviation) by about 4.
+// perturbation divides the largest error (over 4 s, over u, w, q, theta and altitude, each scaled
+// by its largest linear deviation at the full size) by 4. The perturbation is longitudinal: case
+// 11's trim fixes u', w' and q' only, and over the rotating Earth its side velocity grows at v' =
+// 0.0148 m/s^2, so the reference drifts laterally and a lateral perturbation meets A along that
+// drift, an error of order (perturbation) x (drift) that does not halve twice as fast
+// (docs/linearize.md).
 TEST(Linearize, PerturbationAgreesToSecondOrder) {
   const Case11& c = case11();
   const LinearModel lm = linearize(c.model, c.point, {});
   Eigen::VectorXd dx = Eigen::VectorXd::Zero(lm.x0.size());
-  dx[kU] = 0.5;      // m/s
-  dx[kW] = 0.25;     // m/s
-  dx[kV] = 0.25;     // m/s
-  dx[kQ] = 0.005;    // rad/s
-  dx[kP] = 0.005;    // rad/s
-  dx[kPhi] = 0.005;  // rad
+  dx[kU] = 0.5;    // m/s
+  dx[kW] = 0.25;   // m/s
+  dx[kQ] = 0.005;  // rad/s
   // Each state's error over its largest linear deviation at the full size, so the sizes do not
   // change with the perturbation and the ratio shows the order.
   const Response full = response(c.scenario, c.point, lm, dx, 4.0);
@@ -177,22 +177,17 @@ TEST(Linearize, PerturbationAgreesToSecondOrder) {
   const auto error = [&](double scale) {
     const Response r = scale == 1.0 ? full : response(c.scenario, c.point, lm, scale * dx, 4.0);
     double worst = 0.0;
-    for (Eigen::Index i = 0; i < r.linear.cols(); ++i) {
-      if (size[i] == 0.0) continue;
+    for (const std::size_t k : {kU, kW, kQ, kTheta, kAltitude}) {
+      const auto i = static_cast<Eigen::Index>(k);
       const double e = (r.nonlinear.col(i) - r.linear.col(i)).cwiseAbs().maxCoeff() / size[i];
-      if (i == 2)
-        for (Eigen::Index k = 0; k < r.linear.rows(); k += 5)
-          std::printf("DBG %g t %g nl %.9g lin %.9g diff/s2 %.6g\n", scale, r.times_s[k],
-                      r.nonlinear(k, i), r.linear(k, i),
-                      (r.nonlinear(k, i) - r.linear(k, i)) / (scale * scale));
       worst = std::max(worst, e);
     }
     return worst;
   };
   const double e1 = error(1.0), e2 = error(0.5), e3 = error(0.25);
   EXPECT_LT(e1, 0.05);  // and small: the linear model follows the nonlinear one
-  EXPECT_NEAR(e1 / e2, 4.0, 0.4) << e1 << " " << e2;
-  EXPECT_NEAR(e2 / e3, 4.0, 0.4) << e2 << " " << e3;
+  EXPECT_NEAR(e1 / e2, 4.0, 0.2) << e1 << " " << e2;
+  EXPECT_NEAR(e2 / e3, 4.0, 0.2) << e2 << " " << e3;
 }
 
 }  // namespace

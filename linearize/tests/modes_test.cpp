@@ -57,7 +57,7 @@ LinearModel aircraft_model(double coupling) {
 TEST(Modes, NamesByStructureWhenDecoupled) {
   const ModeAnalysis a = analyse_modes(aircraft_model(0.0), true);
   ASSERT_TRUE(a.decoupled);
-  ASSERT_EQ(a.modes.size(), 8u);
+  ASSERT_EQ(a.modes.size(), 7u);  // 3 longitudinal, 4 lateral
   const auto find = [&](const char* n) {
     for (const Mode& m : a.modes) {
       if (m.name == n) return m.eigenvalue;
