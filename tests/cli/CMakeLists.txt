@@ -29,3 +29,11 @@ add_test(NAME cli.set_option
 add_test(NAME cli.help
          COMMAND ${CMAKE_COMMAND} -E env GNOMON=$<TARGET_FILE:gnomon>
                  bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_help.sh)
+add_test(NAME cli.linearize
+         COMMAND ${CMAKE_COMMAND} -E env GNOMON=$<TARGET_FILE:gnomon>
+                 bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_linearize.sh)
+# The README's F-16 modes table against what this build prints (scripts/linearize_modes.py).
+add_test(NAME readme.linearize_modes
+         COMMAND ${CMAKE_COMMAND} -E env GNOMON=$<TARGET_FILE:gnomon> ROOT=${GNOMON_SOURCE_DIR}
+                 bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_linearize_modes.sh)
+set_tests_properties(readme.linearize_modes PROPERTIES TIMEOUT 120)
