@@ -22,6 +22,7 @@ from ._gnomon import (  # noqa: F401  (re-exported)
     Validation,
     cases,
     dml,
+    linearize,
     load_case,
     run,
     trim,

@@ -12,4 +12,5 @@ PYBIND11_MODULE(_gnomon, m) {
   gp::register_validate(m);
   gp::register_dml(m);
   gp::register_mc(m);
+  gp::register_linearize(m);
 }
