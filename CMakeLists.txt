@@ -53,7 +53,7 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(LibXml2 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
-find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode arkode ida nvecserial sunmatrixdense
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvodes arkode idas nvecserial sunmatrixdense
              sunmatrixsparse sunlinsoldense sunlinsolklu)
 find_package(GTest REQUIRED)
 

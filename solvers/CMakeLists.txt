@@ -5,7 +5,7 @@ file(GLOB gnomon_solver_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 add_library(gnomon_solvers STATIC ${gnomon_solver_sources})
 target_link_libraries(gnomon_solvers
   PUBLIC gnomon_core
-  PUBLIC SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::ida SUNDIALS::nvecserial
+  PUBLIC SUNDIALS::cvodes SUNDIALS::arkode SUNDIALS::idas SUNDIALS::nvecserial
           SUNDIALS::sunmatrixdense SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsoldense
           SUNDIALS::sunlinsolklu)
 # KLU's headers (Debian: /usr/include/suitesparse) come with SUNDIALS::sunlinsolklu, whose

@@ -2,8 +2,8 @@
 // create, init, user data, tolerances, linear solver and Jacobian, optional inputs, root
 // functions, then CVode() in a loop; ReInit at discontinuities; statistics; free. The
 // bookkeeping around them is sundials::Adapter's.
-#include <cvode/cvode.h>
-#include <cvode/cvode_ls.h>
+#include <cvodes/cvodes.h>
+#include <cvodes/cvodes_ls.h>
 
 #include <string>
 #include <vector>

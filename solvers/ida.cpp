@@ -3,8 +3,8 @@
 // consistent initial conditions, solve, statistics, free. Every return code goes through
 // sundials::check into a one-line SolverError naming "ida", the time and the flag; the
 // bookkeeping around the calls is sundials::Adapter's.
-#include <ida/ida.h>
-#include <ida/ida_ls.h>
+#include <idas/idas.h>
+#include <idas/idas_ls.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 

@@ -22,3 +22,12 @@ add_test(NAME layering.self_test
 # case-file schema (scripts/case_file_doc.sh regenerates it).
 add_test(NAME docs.case_file
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/case_file_doc.sh --check $<TARGET_FILE:gnomon>)
+
+# CVODES and IDAS, never CVODE or IDA beside them (the same symbols), in the CLI, a test and the
+# Python module.
+set(gnomon_sundials_binaries $<TARGET_FILE:gnomon> $<TARGET_FILE:linearize_test>)
+if(TARGET _gnomon)
+  list(APPEND gnomon_sundials_binaries $<TARGET_FILE:_gnomon>)
+endif()
+add_test(NAME solvers.links_cvodes_idas
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sundials_links.sh ${gnomon_sundials_binaries})
