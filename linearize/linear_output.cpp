@@ -175,7 +175,10 @@ std::string modes_table(const std::string& case_id, const LinearModel& m, const 
                   (m.at_trim ? " (the trim)" : "") + ", " + std::to_string(m.states.size()) +
                   " states, " + std::to_string(m.inputs.size()) + " inputs, " +
                   std::to_string(m.outputs.size()) + " outputs\n";
-  if (a.aircraft_split) {
+  if (a.aircraft_split && (a.longitudinal.empty() || a.lateral.empty())) {
+    s += std::string("  ") + (a.lateral.empty() ? "longitudinal" : "lateral-directional") +
+         " states only\n";
+  } else if (a.aircraft_split) {
     s += std::string("  longitudinal / lateral-directional: ") +
          (a.decoupled ? "decoupled" : "coupled") + " (eigenvalue shift " +
          harness::fmt("%.2e", a.coupling_shift) + ", tolerance " +
