@@ -156,6 +156,7 @@ LinearModel linearize(const FlightModel& model, const OperatingPoint& point, con
   lm.C.resize(q, m);
   lm.D.resize(q, p);
   lm.x0.resize(m);
+  lm.xdot0.resize(m);
   lm.u0 = Eigen::VectorXd::Zero(p);
   lm.z0.resize(q);
   const auto col_of_state = [&](Eigen::Index j) { return static_cast<Eigen::Index>(xs[j]); };
@@ -163,6 +164,7 @@ LinearModel linearize(const FlightModel& model, const OperatingPoint& point, con
   for (Eigen::Index i = 0; i < m; ++i) {
     lm.states.push_back(states[xs[i]]);
     lm.x0[i] = x0[xs[i]];
+    lm.xdot0[i] = xdot[xs[i]];
     for (Eigen::Index j = 0; j < m; ++j) lm.A(i, j) = jac(col_of_state(i), col_of_state(j));
     for (Eigen::Index j = 0; j < p; ++j) lm.B(i, j) = jac(col_of_state(i), col_of_input(j));
   }

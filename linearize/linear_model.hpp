@@ -25,6 +25,8 @@ struct LinearModel {
   std::vector<NamedQuantity> states, inputs, outputs;
   Eigen::MatrixXd A, B, C, D;
   Eigen::VectorXd x0, u0, z0;  // the operating point in the units above
+  // F(x0, u0): zero at an equilibrium; at a trim that fixes only some rates, the others.
+  Eigen::VectorXd xdot0;
 };
 
 // The operating point of a scenario: its trim or initial state at t = 0, or the state at t_s on

@@ -128,6 +128,7 @@ std::string to_json(const std::string& case_id, const LinearModel& m, const Mode
   j.key("at_trim");
   j.value(m.at_trim);
   vector(j, "x0", m.x0);
+  vector(j, "xdot0", m.xdot0);
   vector(j, "u0", m.u0);
   vector(j, "z0", m.z0);
   j.key("decoupling");
@@ -154,6 +155,7 @@ std::string to_csv(const LinearModel& m, const ModeAnalysis& a) {
   csv_matrix(w, "C", m.C, m.outputs, m.states);
   csv_matrix(w, "D", m.D, m.outputs, m.inputs);
   csv_vector(w, "x0", m.x0, m.states);
+  csv_vector(w, "xdot0", m.xdot0, m.states);
   csv_vector(w, "u0", m.u0, m.inputs);
   csv_vector(w, "z0", m.z0, m.outputs);
   for (const Mode& mode : a.modes) {

@@ -190,5 +190,54 @@ TEST(Linearize, PerturbationAgreesToSecondOrder) {
   EXPECT_NEAR(e2 / e3, 4.0, 0.2) << e2 << " " << e3;
 }
 
+// F itself is the flight-state form of the simulator's dynamics: integrated by classical RK4
+// (h = 0.005 s) in flight states, a side-velocity perturbation of the trim gives, after 4 s, the
+// deviation the simulator gives in its own state (both differences of two runs).
+TEST(Linearize, FlightModelIntegratedIsTheSimulation) {
+  const Case11& c = case11();
+  const LinearModel lm = linearize(c.model, c.point, {});
+  Eigen::VectorXd dx = Eigen::VectorXd::Zero(lm.x0.size());
+  dx[kV] = 0.25;
+  // The case's atol = 1e-10 bounds the quaternion's error per step; tighter here, so the
+  // simulator's deviation is good to more digits than compared.
+  simulator::Scenario tight = c.scenario;
+  tight.solver.rtol = 1e-13;
+  tight.solver.atol = 1e-14;
+  const Response sim = response(tight, c.point, lm, dx, 4.0);
+  const std::vector<double> u(c.model.num_inputs(), 0.0);
+  const auto rk4 = [&](std::vector<double> x) {
+    const double h = 0.005;
+    const std::size_t n = x.size();
+    const auto f = [&](const std::vector<double>& xx) {
+      std::vector<double> d(n);
+      c.model.evaluate(xx, u, d, {});
+      return d;
+    };
+    const auto along = [&](const std::vector<double>& k, double a) {
+      std::vector<double> xx(n);
+      for (std::size_t i = 0; i < n; ++i) xx[i] = x[i] + a * k[i];
+      return xx;
+    };
+    for (int step = 0; step < 800; ++step) {
+      const auto k1 = f(x), k2 = f(along(k1, h / 2)), k3 = f(along(k2, h / 2)),
+                 k4 = f(along(k3, h));
+      for (std::size_t i = 0; i < n; ++i) x[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+    }
+    return x;
+  };
+  std::vector<double> x0(lm.x0.data(), lm.x0.data() + lm.x0.size()), x1 = x0;
+  x1[kV] += 0.25;
+  const std::vector<double> a = rk4(x1), b = rk4(x0);
+  const Eigen::Index last = sim.nonlinear.rows() - 1;
+  ASSERT_EQ(sim.times_s.back(), 4.0);
+  for (std::size_t i = 0; i < x0.size(); ++i) {
+    const double d_sim = sim.nonlinear(last, static_cast<Eigen::Index>(i));
+    EXPECT_NEAR(a[i] - b[i], d_sim, 1e-4 * std::abs(d_sim) + 1e-12) << "state " << i;
+  }
+  // The trim fixes u', w', q' only: over the rotating Earth the side velocity is not steady.
+  EXPECT_NEAR(lm.xdot0[kU], 0.0, 1e-9);
+  EXPECT_GT(std::abs(lm.xdot0[kV]), 1e-3);
+}
+
 }  // namespace
 }  // namespace gnomon::linearize

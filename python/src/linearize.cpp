@@ -73,6 +73,7 @@ void register_linearize(py::module_& m) {
         d["t_s"] = lm.t_s;
         d["at_trim"] = lm.at_trim;
         d["x0"] = lm.x0;
+        d["xdot0"] = lm.xdot0;
         d["u0"] = lm.u0;
         d["z0"] = lm.z0;
         d["decoupled"] = a.decoupled;
