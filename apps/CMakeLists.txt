@@ -9,6 +9,10 @@ add_executable(gnomon
   gnomon/cmd_run.cpp
   gnomon/cmd_trim.cpp
   gnomon/cmd_validate.cpp
+  gnomon/dml_check.cpp
+  gnomon/dml_eval.cpp
+  gnomon/dml_info.cpp
+  gnomon/dml_sweep.cpp
   gnomon/mc_support.cpp
   gnomon/run_support.cpp
   gnomon/solver_options.cpp

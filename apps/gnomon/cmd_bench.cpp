@@ -73,6 +73,39 @@ harness::BenchSpec read_spec(const po::variables_map& vm) {
   return spec;
 }
 
+// One line on stderr per failed run; returns their number.
+std::size_t report_failures(const std::vector<harness::BenchRecord>& records) {
+  std::size_t failed = 0;
+  for (const auto& r : records) {
+    if (r.ok) continue;
+    ++failed;
+    std::cerr << "gnomon bench: " << r.case_id << " " << r.solver << ": failed: " << r.error
+              << "\n";
+  }
+  return failed;
+}
+
+// DIR/CASE_work_precision.png for every case with a plottable run.
+void plot_work_precision(const std::filesystem::path& dir,
+                         const std::vector<harness::BenchRecord>& records, bool quiet) {
+  const harness::Gnuplot gnuplot;
+  if (!gnuplot.available()) {
+    std::cerr << harness::kGnuplotMissing << "\n";
+    return;
+  }
+  for (const auto& id : harness::bench_cases(records)) {
+    harness::PlotScript script;
+    const std::string png = (dir / (id + "_work_precision.png")).string();
+    if (!harness::add_work_precision_plot(script, png, id, records)) continue;
+    std::string error;
+    if (!gnuplot.render(script, &error)) {
+      std::cerr << "gnomon bench: " << id << ": " << error << "\n";
+    } else if (!quiet) {
+      std::cout << "wrote " << png << "\n";
+    }
+  }
+}
+
 }  // namespace
 
 int cmd_bench(const std::vector<std::string>& args) {
@@ -126,13 +159,7 @@ int cmd_bench(const std::vector<std::string>& args) {
   meta.total_run_time_s = harness::total_run_time(records);
   meta.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  std::size_t failed = 0;
-  for (const auto& r : records) {
-    if (r.ok) continue;
-    ++failed;
-    std::cerr << "gnomon bench: " << r.case_id << " " << r.solver << ": failed: " << r.error
-              << "\n";
-  }
+  const std::size_t failed = report_failures(records);
   if (!quiet) harness::print_bench_table(std::cout, records);
   try {
     harness::write_bench_json((dir / "bench.json").string(), records, meta);
@@ -143,24 +170,7 @@ int cmd_bench(const std::vector<std::string>& args) {
   }
   if (!quiet) std::cout << "wrote " << (dir / "bench.json").string() << " and bench.csv\n";
 
-  if (!suite) {
-    const harness::Gnuplot gnuplot;
-    if (!gnuplot.available()) {
-      std::cerr << harness::kGnuplotMissing << "\n";
-    } else {
-      for (const auto& id : harness::bench_cases(records)) {
-        harness::PlotScript script;
-        const std::string png = (dir / (id + "_work_precision.png")).string();
-        if (!harness::add_work_precision_plot(script, png, id, records)) continue;
-        std::string error;
-        if (!gnuplot.render(script, &error)) {
-          std::cerr << "gnomon bench: " << id << ": " << error << "\n";
-        } else if (!quiet) {
-          std::cout << "wrote " << png << "\n";
-        }
-      }
-    }
-  }
+  if (!suite) plot_work_precision(dir, records, quiet);
   std::cout << (suite ? "suite: " : "bench: ") << records.size() - failed << " of "
             << records.size() << " runs ok; total run time "
             << harness::fmt("%.3f", meta.total_run_time_s) << " s (sum of the fastest of "

@@ -26,6 +26,57 @@ bool passes_through(const std::string& name) {
   return name != "rtol" && name != "dt" && name != "output-interval";
 }
 
+// What to sweep, read and checked before any run.
+struct ConvergeRequest {
+  harness::Sweep sweep = harness::Sweep::fixed_step;
+  std::vector<double> values;
+  std::vector<std::string> columns;
+  simulator::Scenario first;
+};
+
+// Throws std::exception naming the option and what is wrong.
+ConvergeRequest read_request(const po::variables_map& vm, const po::variables_map& solver_vm) {
+  ConvergeRequest r;
+  if (!vm.count("case")) throw std::invalid_argument("no CASE given (see gnomon list)");
+  if (!vm.count("solver")) throw std::invalid_argument("--solver is required");
+  if (vm.count("dt") == vm.count("rtol")) {
+    throw std::invalid_argument("give exactly one of --dt LIST and --rtol LIST");
+  }
+  r.sweep = vm.count("dt") ? harness::Sweep::fixed_step : harness::Sweep::tolerance;
+  if (r.sweep == harness::Sweep::tolerance && vm.count("atol")) {
+    throw std::invalid_argument("--atol cannot be combined with --rtol LIST (atol = rtol)");
+  }
+  const char* list_option = r.sweep == harness::Sweep::fixed_step ? "dt" : "rtol";
+  r.values = harness::parse_positive_list(list_option, vm[list_option].as<std::string>());
+  if (r.values.size() < 2) {
+    throw std::invalid_argument(std::string("--") + list_option + " needs two or more values");
+  }
+  if (vm.count("columns")) {
+    r.columns = harness::parse_name_list("columns", vm["columns"].as<std::string>());
+  }
+  const std::string case_id = vm["case"].as<std::string>();
+  // Loaded once up front so a bad case or option is reported before any run starts.
+  r.first = with_solver_options(solver_vm, load_case_with_overrides(solver_vm, case_id));
+  return r;
+}
+
+void plot_convergence(const std::string& png, const harness::ConvergenceStudy& study) {
+  const harness::Gnuplot gnuplot;
+  harness::PlotScript script;
+  if (!gnuplot.available()) {
+    std::cerr << harness::kGnuplotMissing << "\n";
+  } else if (harness::add_convergence_plot(script, png, study)) {
+    std::string error;
+    if (gnuplot.render(script, &error)) {
+      std::cout << "wrote " << png << "\n";
+    } else {
+      std::cerr << "gnomon converge: " << error << "\n";
+    }
+  } else {
+    std::cout << "no plot: no run coarser than the finest differs from it\n";
+  }
+}
+
 }  // namespace
 
 int cmd_converge(const std::vector<std::string>& args) {
@@ -59,36 +110,15 @@ int cmd_converge(const std::vector<std::string>& args) {
     if (passes_through(name)) solver_vm.insert({name, value});
   }
 
-  harness::Sweep sweep;
-  std::vector<double> values;
-  std::vector<std::string> columns;
-  std::string case_id;
-  simulator::Scenario first;
+  ConvergeRequest request;
   try {
-    if (!vm.count("case")) throw std::invalid_argument("no CASE given (see gnomon list)");
-    if (!vm.count("solver")) throw std::invalid_argument("--solver is required");
-    if (vm.count("dt") == vm.count("rtol")) {
-      throw std::invalid_argument("give exactly one of --dt LIST and --rtol LIST");
-    }
-    sweep = vm.count("dt") ? harness::Sweep::fixed_step : harness::Sweep::tolerance;
-    if (sweep == harness::Sweep::tolerance && vm.count("atol")) {
-      throw std::invalid_argument("--atol cannot be combined with --rtol LIST (atol = rtol)");
-    }
-    const char* list_option = sweep == harness::Sweep::fixed_step ? "dt" : "rtol";
-    values = harness::parse_positive_list(list_option, vm[list_option].as<std::string>());
-    if (values.size() < 2) {
-      throw std::invalid_argument(std::string("--") + list_option + " needs two or more values");
-    }
-    if (vm.count("columns")) {
-      columns = harness::parse_name_list("columns", vm["columns"].as<std::string>());
-    }
-    case_id = vm["case"].as<std::string>();
-    // Loaded once up front so a bad case or option is reported before any run starts.
-    first = with_solver_options(solver_vm, load_case_with_overrides(solver_vm, case_id));
+    request = read_request(vm, solver_vm);
   } catch (const std::exception& e) {
     std::cerr << "gnomon converge: " << e.what() << "\n";
     return 2;
   }
+  const harness::Sweep sweep = request.sweep;
+  const simulator::Scenario& first = request.first;
   const std::string dir = vm.count("out") ? vm["out"].as<std::string>()
                                           : "out/converge/" + first.id + "_" +
                                                 solvers::method_name(first.solver.method);
@@ -97,7 +127,7 @@ int cmd_converge(const std::vector<std::string>& args) {
   harness::ConvergenceStudy study;
   try {
     study = harness::run_convergence(
-        first, sweep, values, columns, [&](std::size_t i, std::size_t n, double v) {
+        first, sweep, request.values, request.columns, [&](std::size_t i, std::size_t n, double v) {
           progress.show(i, n,
                         first.id + " " + solvers::method_name(first.solver.method) +
                             (sweep == harness::Sweep::fixed_step ? " dt=" : " rtol=") +
@@ -124,20 +154,7 @@ int cmd_converge(const std::vector<std::string>& args) {
     return 2;
   }
   std::cout << "wrote " << csv << "\n";
-  const harness::Gnuplot gnuplot;
-  harness::PlotScript script;
-  if (!gnuplot.available()) {
-    std::cerr << harness::kGnuplotMissing << "\n";
-  } else if (harness::add_convergence_plot(script, png, study)) {
-    std::string error;
-    if (gnuplot.render(script, &error)) {
-      std::cout << "wrote " << png << "\n";
-    } else {
-      std::cerr << "gnomon converge: " << error << "\n";
-    }
-  } else {
-    std::cout << "no plot: no run coarser than the finest differs from it\n";
-  }
+  plot_convergence(png, study);
   bool failed = false;
   for (const auto& r : study.runs) failed = failed || !r.ok;
   return failed ? 1 : 0;

@@ -14,7 +14,11 @@ add_executable(gnomon_dml_tests
   table_test.cpp
   uncertainty_test.cpp
   variable_flags_test.cpp
-  ${PROJECT_SOURCE_DIR}/apps/gnomon/cmd_dml.cpp)
+  ${PROJECT_SOURCE_DIR}/apps/gnomon/cmd_dml.cpp
+  ${PROJECT_SOURCE_DIR}/apps/gnomon/dml_check.cpp
+  ${PROJECT_SOURCE_DIR}/apps/gnomon/dml_eval.cpp
+  ${PROJECT_SOURCE_DIR}/apps/gnomon/dml_info.cpp
+  ${PROJECT_SOURCE_DIR}/apps/gnomon/dml_sweep.cpp)
 target_link_libraries(gnomon_dml_tests PRIVATE gnomon_dml gnomon_studies GTest::gtest_main)
 target_compile_definitions(gnomon_dml_tests PRIVATE
   GNOMON_DML_DATA_DIR="${PROJECT_SOURCE_DIR}/models/data"
