@@ -3,15 +3,17 @@
 # P/lib/cmake/Gnomon, so that a C++ project finds the libraries with
 #   find_package(Gnomon 0.1 REQUIRED)
 #   target_link_libraries(app PRIVATE Gnomon::solvers)
-# Targets are exported without their gnomon_ prefix: Gnomon::core, Gnomon::dml,
-# Gnomon::environment, Gnomon::vehicles, Gnomon::eom, Gnomon::trim, Gnomon::solvers,
-# Gnomon::events, Gnomon::validation, Gnomon::runner, Gnomon::harness.
+# Targets are exported without their gnomon_ prefix: Gnomon::core, Gnomon::environment,
+# Gnomon::dml, Gnomon::vehicles, Gnomon::eom, Gnomon::trim, Gnomon::solvers,
+# Gnomon::simulator, Gnomon::validation, Gnomon::scenario, Gnomon::studies, Gnomon::views,
+# Gnomon::montecarlo: every library a C++ program links (the CLI and the Python module are
+# the only other targets).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(gnomon_exported_libraries gnomon_core gnomon_environment gnomon_dml gnomon_vehicles
     gnomon_eom gnomon_trim gnomon_solvers gnomon_simulator gnomon_validation gnomon_scenario
-    gnomon_studies)
+    gnomon_studies gnomon_views gnomon_montecarlo)
 foreach(lib IN LISTS gnomon_exported_libraries)
   string(REPLACE "gnomon_" "" export_name ${lib})
   set_target_properties(${lib} PROPERTIES EXPORT_NAME ${export_name})
@@ -36,6 +38,14 @@ foreach(header IN LISTS gnomon_headers)
   install(FILES ${PROJECT_SOURCE_DIR}/${header}
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gnomon/${header_dir})
 endforeach()
+
+# GnomonConfig.cmake finds MPI only when Gnomon::montecarlo was built with it.
+get_target_property(gnomon_montecarlo_definitions gnomon_montecarlo INTERFACE_COMPILE_DEFINITIONS)
+if(gnomon_montecarlo_definitions MATCHES "GNOMON_HAVE_MPI=1")
+  set(GNOMON_CONFIG_NEEDS_MPI ON)
+else()
+  set(GNOMON_CONFIG_NEEDS_MPI OFF)
+endif()
 
 set(gnomon_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/Gnomon)
 install(EXPORT GnomonTargets NAMESPACE Gnomon:: DESTINATION ${gnomon_cmake_dir})

@@ -11,10 +11,10 @@ add_library(gnomon_montecarlo STATIC
   report.cpp
   summary_files.cpp
 )
-target_include_directories(gnomon_montecarlo PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(gnomon_montecarlo PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_include_directories(gnomon_montecarlo SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(gnomon_montecarlo PUBLIC gnomon_scenario gnomon_studies Threads::Threads
-                      PRIVATE ${HDF5_C_LIBRARIES})
+                      PRIVATE HDF5::HDF5)
 
 # MPI is optional: without it `gnomon mc` runs on one machine's threads only.
 option(GNOMON_MPI "Spread gnomon mc over MPI ranks when MPI is found" ON)

@@ -12,7 +12,7 @@ add_library(gnomon_views STATIC
   time_format.cpp
   track.cpp
 )
-target_include_directories(gnomon_views PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(gnomon_views PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_include_directories(gnomon_views SYSTEM PRIVATE ${LIBKML_INCLUDE_DIRS} /usr/include/kml)
 target_link_libraries(gnomon_views PUBLIC fmt::fmt PRIVATE kmldom kmlbase kmlengine)
 
