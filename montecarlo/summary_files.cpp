@@ -107,8 +107,12 @@ void write_summary(hid_t file, hid_t dcpl, const BatchLayout& layout,
     };
     put(&r.run, 8);
     put(&r.seed, 8);
+    // The fields are HDF5 H5T_STR_NULLPAD strings in a zeroed buffer: a text as long as its
+    // field fills it without a terminator, as that string type allows.
+    // NOLINTNEXTLINE(bugprone-not-null-terminated-result)
     std::memcpy(p, r.status.data(), std::min(r.status.size(), kStatusBytes));
     p += kStatusBytes;
+    // NOLINTNEXTLINE(bugprone-not-null-terminated-result): NULLPAD, as above
     std::memcpy(p, r.message.data(), std::min(r.message.size(), kMessageBytes));
     p += kMessageBytes;
     for (const auto* v : {&r.inputs, &r.outputs, &r.event_times}) put(v->data(), 8 * v->size());

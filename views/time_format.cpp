@@ -22,7 +22,8 @@ std::optional<std::int64_t> parse_utc_seconds(const std::string& text) {
                            day{static_cast<unsigned>(d)}};
   if (!ymd.ok() || h > 23 || mi > 59 || s > 59) return std::nullopt;
   const auto days = sys_days{ymd}.time_since_epoch().count();
-  return static_cast<std::int64_t>(days) * 86400 + h * 3600 + mi * 60 + s;
+  return static_cast<std::int64_t>(days) * 86400 + std::int64_t{h} * 3600 + std::int64_t{mi} * 60 +
+         s;
 }
 
 std::string utc_iso8601(std::int64_t epoch_unix_s, double offset_s) {

@@ -106,14 +106,14 @@ std::uint32_t build_scatter(Program& p, const Reporter& report, int line, const 
   {
     std::vector<std::uint32_t> order(count);
     std::iota(order.begin(), order.end(), 0u);
+    // In size_t: a point index times dim can pass 2^32 in a large table.
+    const auto point = [&](std::size_t k) { return &points[k * dim]; };
     const auto less = [&](std::uint32_t a, std::uint32_t b) {
-      return std::lexicographical_compare(&points[a * dim], &points[a * dim] + dim,
-                                          &points[b * dim], &points[b * dim] + dim);
+      return std::lexicographical_compare(point(a), point(a) + dim, point(b), point(b) + dim);
     };
     std::sort(order.begin(), order.end(), less);
     for (std::size_t i = 1; i < count; ++i) {
-      if (std::equal(&points[order[i] * dim], &points[order[i] * dim] + dim,
-                     &points[order[i - 1] * dim])) {
+      if (std::equal(point(order[i]), point(order[i]) + dim, point(order[i - 1]))) {
         const auto a = std::min(order[i], order[i - 1]), b = std::max(order[i], order[i - 1]);
         report.fail(line, what + " has duplicate points " + std::to_string(a + 1) + " and " +
                               std::to_string(b + 1) + " at " + coords_text(points, dim, a));
@@ -185,8 +185,9 @@ std::uint32_t build_scatter(Program& p, const Reporter& report, int line, const 
   for (std::uint32_t i = 0; i < kept.size(); ++i) {
     p.simplices[sc.simplex_begin + i].neighbour_begin =
         static_cast<std::uint32_t>(p.simplex_neighbours.size());
-    p.simplex_neighbours.insert(p.simplex_neighbours.end(), neighbours.begin() + i * (dim + 1),
-                                neighbours.begin() + (i + 1) * (dim + 1));
+    const auto first = static_cast<std::ptrdiff_t>(i) * (dim + 1);
+    p.simplex_neighbours.insert(p.simplex_neighbours.end(), neighbours.begin() + first,
+                                neighbours.begin() + first + dim + 1);
   }
   // The walk starts from the simplex nearest the centroid, so a typical walk is short.
   Eigen::VectorXd centroid = Eigen::VectorXd::Zero(dim);
