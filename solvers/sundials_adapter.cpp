@@ -84,18 +84,19 @@ bool Adapter::already_at(double target) const {
   return target - t_ <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t_));
 }
 
-AdvanceResult Adapter::advance(double t_out, std::span<double> y) {
-  require_initialized();
+void Adapter::require_state_size(std::span<const double> y) const {
   if (y.size() != callbacks_.system().size) {
     throw SolverError(name_ + ": output state has the wrong size");
   }
-  callbacks_.diagnostics().clear();
+}
+
+AdvanceResult Adapter::integrate(bool integrate_now, double target, std::span<double> y,
+                                 int (Adapter::*solve_call)(double, double*)) {
   AdvanceResult result;
   result.roots.assign(callbacks_.system().num_roots, 0);
-  const double target = target_for(t_out);
-  if (!already_at(target)) {
+  if (integrate_now) {
     double t_reached = t_;
-    const int flag = solve(target, &t_reached);
+    const int flag = (this->*solve_call)(target, &t_reached);
     t_ = t_reached;
     if (flag == root_return_) {
       result.root_found = true;
@@ -106,6 +107,14 @@ AdvanceResult Adapter::advance(double t_out, std::span<double> y) {
   max_q_error_ = std::max(max_q_error_, quaternion_norm_error(callbacks_.system(), y));
   result.t = t_;
   return result;
+}
+
+AdvanceResult Adapter::advance(double t_out, std::span<double> y) {
+  require_initialized();
+  require_state_size(y);
+  callbacks_.diagnostics().clear();
+  const double target = target_for(t_out);
+  return integrate(!already_at(target), target, y, &Adapter::solve);
 }
 
 AdvanceResult Adapter::step(std::span<double> y) {
@@ -113,32 +122,15 @@ AdvanceResult Adapter::step(std::span<double> y) {
   if (!(t_stop_ < std::numeric_limits<double>::infinity())) {
     throw SolverError(name_ + ": step() needs a stop time");
   }
-  if (y.size() != callbacks_.system().size) {
-    throw SolverError(name_ + ": output state has the wrong size");
-  }
-  AdvanceResult result;
-  result.roots.assign(callbacks_.system().num_roots, 0);
-  if (!at_stop()) {
-    callbacks_.diagnostics().clear();
-    double t_reached = t_;
-    const int flag = solve_one_step(t_stop_, &t_reached);
-    t_ = t_reached;
-    if (flag == root_return_) {
-      result.root_found = true;
-      root_info(result.roots.data());
-    }
-  }
-  read_state(y);
-  max_q_error_ = std::max(max_q_error_, quaternion_norm_error(callbacks_.system(), y));
-  result.t = t_;
-  return result;
+  require_state_size(y);
+  const bool integrate_now = !at_stop();
+  if (integrate_now) callbacks_.diagnostics().clear();
+  return integrate(integrate_now, t_stop_, y, &Adapter::solve_one_step);
 }
 
 void Adapter::dense_output(double t, std::span<double> y) {
   require_initialized();
-  if (y.size() != callbacks_.system().size) {
-    throw SolverError(name_ + ": output state has the wrong size");
-  }
+  require_state_size(y);
   interpolate(t, y);
   max_q_error_ = std::max(max_q_error_, quaternion_norm_error(callbacks_.system(), y));
 }

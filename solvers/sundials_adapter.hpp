@@ -82,6 +82,11 @@ class Adapter : public Integrator {
  private:
   void push_stop_time(double t_stop);
   void track_current_state();
+  void require_state_size(std::span<const double> y) const;
+  // Integrates with `solve_call` (solve or solve_one_step, to `target`) and reports: the roots
+  // found, the state at the time reached, the quaternion-norm check.
+  AdvanceResult integrate(bool integrate_now, double target, std::span<double> y,
+                          int (Adapter::*solve_call)(double, double*));
 
   FlagNameFn flag_name_;
   int root_return_;
