@@ -9,6 +9,7 @@ add_library(gnomon_montecarlo STATIC
   journal.cpp
   random.cpp
   report.cpp
+  run_pool.cpp
   summary_files.cpp
 )
 target_include_directories(gnomon_montecarlo PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

@@ -1,15 +1,12 @@
 #include "montecarlo/batch.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <condition_variable>
-#include <exception>
+#include <cmath>
 #include <limits>
-#include <mutex>
-#include <thread>
 
 #include "montecarlo/random.hpp"
+#include "montecarlo/run_pool.hpp"
 #include "scenario/case_file.hpp"
 #include "simulator/output_columns.hpp"
 #include "simulator/run.hpp"
@@ -93,57 +90,21 @@ void run_batch(const DispersionSpec& spec, const BatchLayout& layout,
                const ScenarioFactory& factory, const BatchSettings& settings,
                const std::vector<std::uint64_t>& todo, unsigned threads,
                const std::function<void(std::vector<RunRecord>&&)>& consume) {
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
-  std::mutex m;
-  std::condition_variable cv;
-  std::vector<RunRecord> done;
-  std::exception_ptr worker_error;
-  const auto work = [&] {
-    try {
-      for (;;) {
-        if (stop.load()) return;
-        const std::size_t i = next.fetch_add(1);
-        if (i >= todo.size()) return;
-        RunRecord r = run_one(spec, layout, factory, settings, todo[i]);
-        {
-          const std::lock_guard lock(m);
-          done.push_back(std::move(r));
-        }
-        cv.notify_one();
-      }
-    } catch (...) {
-      const std::lock_guard lock(m);
-      if (!worker_error) worker_error = std::current_exception();
-      stop = true;
-      cv.notify_one();
-    }
-  };
   threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(todo.size())));
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
-  std::exception_ptr consumer_error;
+  RunPool pool(spec, layout, factory, settings, todo, threads);
   std::size_t consumed = 0;
   while (consumed < todo.size()) {
-    std::vector<RunRecord> batch;
-    {
-      std::unique_lock lock(m);
-      cv.wait(lock, [&] { return !done.empty() || worker_error; });
-      if (worker_error && done.empty()) break;
-      batch.swap(done);
-    }
+    std::vector<RunRecord> batch = pool.wait();
+    if (batch.empty()) break;  // a thread failed: finish() rethrows its error
     consumed += batch.size();
     try {
       consume(std::move(batch));
     } catch (...) {
-      consumer_error = std::current_exception();
-      stop = true;
-      break;
+      pool.stop();  // the threads finish their current run; the pool joins them
+      throw;
     }
   }
-  for (auto& t : pool) t.join();
-  if (consumer_error) std::rethrow_exception(consumer_error);
-  if (worker_error) std::rethrow_exception(worker_error);
+  pool.finish();
 }
 
 }  // namespace gnomon::montecarlo

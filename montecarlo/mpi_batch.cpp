@@ -5,17 +5,14 @@
 #define MPICH_SKIP_MPICXX 1
 #include <mpi.h>
 
-#include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cstdlib>
-#include <exception>
 #include <limits>
-#include <mutex>
+#include <stdexcept>
 #include <string>
-#include <thread>
 
 #include "montecarlo/journal.hpp"
+#include "montecarlo/run_pool.hpp"
 
 namespace gnomon::montecarlo {
 namespace {
@@ -29,6 +26,30 @@ int launcher_size() {
     if (const char* s = std::getenv(v); s && *s) return std::atoi(s);
   }
   return 1;
+}
+
+// Answers one rank's request, if one is waiting: its last record (none the first time) is
+// queued and it gets the next run, or kStop (remote counts the ranks not yet stopped).
+// Returns whether there was a request.
+bool serve_one_rank(RunPool& pool, std::string& buf, int& remote) {
+  int flag = 0;
+  MPI_Status status;
+  MPI_Iprobe(MPI_ANY_SOURCE, kTagRequest, MPI_COMM_WORLD, &flag, &status);
+  if (!flag) return false;
+  int bytes = 0;
+  MPI_Get_count(&status, MPI_BYTE, &bytes);
+  buf.resize(static_cast<std::size_t>(bytes));
+  MPI_Recv(buf.data(), bytes, MPI_BYTE, status.MPI_SOURCE, kTagRequest, MPI_COMM_WORLD,
+           MPI_STATUS_IGNORE);
+  if (!buf.empty()) {
+    RunRecord r;
+    if (!decode_record(buf, r)) throw std::runtime_error("MPI: a damaged record from a rank");
+    pool.add(std::move(r));
+  }
+  const std::uint64_t k = pool.take().value_or(kStop);
+  if (k == kStop) --remote;
+  MPI_Send(&k, 1, MPI_UINT64_T, status.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
+  return true;
 }
 
 }  // namespace
@@ -65,75 +86,20 @@ void run_batch_root(const MpiSession& mpi, const DispersionSpec& spec, const Bat
                     const ScenarioFactory& factory, const BatchSettings& settings,
                     const std::vector<std::uint64_t>& todo, unsigned threads,
                     const std::function<void(std::vector<RunRecord>&&)>& consume) {
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
-  std::mutex m;
-  std::condition_variable cv;
-  std::vector<RunRecord> done;
-  std::exception_ptr worker_error;
-  const auto work = [&] {
-    try {
-      while (!stop.load()) {
-        const std::size_t i = next.fetch_add(1);
-        if (i >= todo.size()) return;
-        RunRecord r = run_one(spec, layout, factory, settings, todo[i]);
-        const std::lock_guard lock(m);
-        done.push_back(std::move(r));
-        cv.notify_one();
-      }
-    } catch (...) {
-      const std::lock_guard lock(m);
-      if (!worker_error) worker_error = std::current_exception();
-      stop = true;
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
+  RunPool pool(spec, layout, factory, settings, todo, threads);
   int remote = mpi.size() - 1;  // ranks not yet told to stop
   std::size_t consumed = 0;
   std::string buf;
-  while ((consumed < todo.size() || remote > 0) && !stop.load()) {
-    bool busy = false;
-    int flag = 0;
-    MPI_Status status;
-    MPI_Iprobe(MPI_ANY_SOURCE, kTagRequest, MPI_COMM_WORLD, &flag, &status);
-    if (flag) {
-      busy = true;
-      int bytes = 0;
-      MPI_Get_count(&status, MPI_BYTE, &bytes);
-      buf.resize(static_cast<std::size_t>(bytes));
-      MPI_Recv(buf.data(), bytes, MPI_BYTE, status.MPI_SOURCE, kTagRequest, MPI_COMM_WORLD,
-               MPI_STATUS_IGNORE);
-      if (!buf.empty()) {
-        RunRecord r;
-        if (!decode_record(buf, r)) throw std::runtime_error("MPI: a damaged record from a rank");
-        const std::lock_guard lock(m);
-        done.push_back(std::move(r));
-      }
-      const std::size_t i = next.fetch_add(1);
-      const std::uint64_t k = i < todo.size() ? todo[i] : kStop;
-      if (k == kStop) --remote;
-      MPI_Send(&k, 1, MPI_UINT64_T, status.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
-    }
-    std::vector<RunRecord> batch;
-    {
-      std::unique_lock lock(m);
-      if (!busy && done.empty()) cv.wait_for(lock, std::chrono::microseconds(200));
-      batch.swap(done);
-    }
+  while ((consumed < todo.size() || remote > 0) && !pool.stopped()) {
+    const bool busy = serve_one_rank(pool, buf, remote);
+    std::vector<RunRecord> batch =
+        pool.collect(busy ? std::chrono::microseconds(0) : std::chrono::microseconds(200));
     if (!batch.empty()) {
       consumed += batch.size();
-      try {
-        consume(std::move(batch));
-      } catch (...) {
-        stop = true;
-        for (auto& t : pool) t.join();
-        throw;
-      }
+      consume(std::move(batch));  // on an exception the pool stops and joins its threads
     }
   }
-  for (auto& t : pool) t.join();
-  if (worker_error) std::rethrow_exception(worker_error);
+  pool.finish();
 }
 
 void run_batch_worker(const MpiSession& mpi, const DispersionSpec& spec, const BatchLayout& layout,
