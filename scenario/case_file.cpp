@@ -8,6 +8,7 @@
 #include <sstream>
 #include <utility>
 
+#include "core/text.hpp"
 #include "core/units.hpp"
 
 namespace gnomon::runner {
@@ -16,12 +17,7 @@ namespace {
 // Sane limit: a case file is a page of text; anything larger is not one.
 constexpr std::size_t kMaxCaseFileBytes = 1 << 20;
 
-std::string_view trim(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string_view::npos) return {};
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
+using text::trim;
 
 bool valid_identifier(std::string_view s) {
   if (s.empty()) return false;

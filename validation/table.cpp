@@ -7,6 +7,8 @@
 #include <system_error>
 #include <unordered_set>
 
+#include "core/text.hpp"
+
 namespace gnomon::validation {
 
 const std::vector<double>* Table::find(std::string_view name) const {
@@ -28,25 +30,8 @@ namespace {
 constexpr std::uintmax_t kMaxCsvBytes = std::uintmax_t{256} << 20;
 constexpr std::size_t kMaxCsvRows = 10'000'000;
 
-std::string_view trim(std::string_view s) {
-  // '\r' included so files written on Windows read the same.
-  const auto first = s.find_first_not_of(" \t\r");
-  if (first == std::string_view::npos) return {};
-  const auto last = s.find_last_not_of(" \t\r");
-  return s.substr(first, last - first + 1);
-}
-
-std::vector<std::string_view> split(std::string_view line) {
-  std::vector<std::string_view> fields;
-  std::size_t start = 0;
-  while (true) {
-    const auto comma = line.find(',', start);
-    fields.push_back(trim(line.substr(start, comma - start)));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  return fields;
-}
+using text::split_fields;
+using text::trim;
 
 [[noreturn]] void fail(const std::string& path, std::size_t line, const std::string& what) {
   throw ValidationError(path + ":" + std::to_string(line) + ": " + what);
@@ -99,7 +84,7 @@ Table read_csv(const std::string& path) {
 
   // Copied, because the views into `line` die with the next getline.
   std::vector<std::string> header;
-  for (const auto field : split(line)) header.emplace_back(field);
+  for (const auto field : split_fields(line)) header.emplace_back(field);
   std::vector<int> target;  // header field -> column index, -1 for a repeated name
   std::unordered_set<std::string> seen;
   for (std::size_t i = 0; i < header.size(); ++i) {
@@ -120,7 +105,7 @@ Table read_csv(const std::string& path) {
       fail(path, line_no,
            "more than " + std::to_string(kMaxCsvRows) + " data rows, the limit for a trajectory");
     }
-    const auto fields = split(line);
+    const auto fields = split_fields(line);
     if (fields.size() != header.size()) {
       fail(path, line_no,
            "expected " + std::to_string(header.size()) + " fields (as in the header), found " +

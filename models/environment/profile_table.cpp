@@ -6,6 +6,7 @@
 #include <fstream>
 #include <string_view>
 
+#include "core/text.hpp"
 #include "core/units.hpp"
 
 namespace gnomon::environment {
@@ -14,23 +15,8 @@ namespace {
 // A profile is a few hundred rows; a file this large is not one.
 constexpr std::uintmax_t kMaxTableBytes = std::uintmax_t{16} << 20;
 
-std::string_view trim(std::string_view s) {
-  const auto first = s.find_first_not_of(" \t\r");
-  if (first == std::string_view::npos) return {};
-  const auto last = s.find_last_not_of(" \t\r");
-  return s.substr(first, last - first + 1);
-}
-
-std::vector<std::string_view> split(std::string_view line) {
-  std::vector<std::string_view> fields;
-  std::size_t start = 0;
-  for (;;) {
-    const auto comma = line.find(',', start);
-    fields.push_back(trim(line.substr(start, comma - start)));
-    if (comma == std::string_view::npos) return fields;
-    start = comma + 1;
-  }
-}
+using text::split_fields;
+using text::trim;
 
 [[noreturn]] void fail_at(const std::string& path, int line, const std::string& what) {
   throw TableError(path + ":" + std::to_string(line) + ": " + what);
@@ -76,7 +62,7 @@ ProfileTable read_profile_table(const std::string& path, const std::vector<Colum
   }
   std::vector<int> field_spec;  // header field -> spec index
   std::vector<double> factor;   // header field -> SI factor
-  for (const std::string_view name : split(line)) {
+  for (const std::string_view name : split_fields(line)) {
     int found = -1;
     double f = 1.0;
     for (std::size_t i = 0; i < specs.size() && found < 0; ++i) {
@@ -114,7 +100,7 @@ ProfileTable read_profile_table(const std::string& path, const std::vector<Colum
     ++line_no;
     const std::string_view s = trim(line);
     if (s.empty() || s.front() == '#') continue;
-    const auto fields = split(s);
+    const auto fields = split_fields(s);
     if (fields.size() != field_spec.size()) {
       fail_at(path, line_no,
               "expected " + std::to_string(field_spec.size()) +
