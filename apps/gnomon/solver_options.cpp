@@ -47,6 +47,39 @@ simulator::Scenario load_case_with_overrides(const po::variables_map& vm,
   return runner::build_scenario(runner::parse_case(id_or_path, read_overrides(vm)));
 }
 
+namespace {
+
+solvers::LinearSolver read_linear_solver(const po::variables_map& vm) {
+  const auto s = vm["linear-solver"].as<std::string>();
+  if (s == "dense") return solvers::LinearSolver::dense;
+  if (s == "klu") return solvers::LinearSolver::klu;
+  throw std::invalid_argument("--linear-solver: \"" + s + "\" is not dense or klu");
+}
+
+solvers::JacobianKind read_jacobian(const po::variables_map& vm) {
+  const auto s = vm["jacobian"].as<std::string>();
+  if (s == "ad") return solvers::JacobianKind::ad;
+  if (s == "fd") return solvers::JacobianKind::fd;
+  throw std::invalid_argument("--jacobian: \"" + s + "\" is not ad or fd");
+}
+
+// Guard against output that would fill a disk before any work starts.
+// Likewise a step that could never finish: 1e9 steps is hours even for the sphere.
+void check_run_size(const simulator::Scenario& c) {
+  constexpr double kMaxSteps = 1e9;
+  for (const double h : {c.solver.fixed_step_s, c.solver.max_step_s}) {
+    if (h > 0.0 && c.end_time_s / h > kMaxSteps) {
+      throw std::invalid_argument("end time / step would take more than 1e9 steps");
+    }
+  }
+  constexpr double kMaxRows = 2e7;
+  if (c.end_time_s / c.output_interval_s > kMaxRows) {
+    throw std::invalid_argument("end time / output interval would write more than 2e7 rows");
+  }
+}
+
+}  // namespace
+
 simulator::Scenario with_solver_options(const po::variables_map& vm,
                                         const simulator::Scenario& scenario) {
   simulator::Scenario c = scenario;
@@ -70,40 +103,11 @@ simulator::Scenario with_solver_options(const po::variables_map& vm,
         " chooses its own steps; a fixed step needs --solver " +
         solvers::method_names(" or ", [](const solvers::MethodInfo& m) { return m.fixed_step; }));
   }
-  if (vm.count("linear-solver")) {
-    const auto s = vm["linear-solver"].as<std::string>();
-    if (s == "dense") {
-      o.linear_solver = solvers::LinearSolver::dense;
-    } else if (s == "klu") {
-      o.linear_solver = solvers::LinearSolver::klu;
-    } else {
-      throw std::invalid_argument("--linear-solver: \"" + s + "\" is not dense or klu");
-    }
-  }
-  if (vm.count("jacobian")) {
-    const auto s = vm["jacobian"].as<std::string>();
-    if (s == "ad") {
-      o.jacobian = solvers::JacobianKind::ad;
-    } else if (s == "fd") {
-      o.jacobian = solvers::JacobianKind::fd;
-    } else {
-      throw std::invalid_argument("--jacobian: \"" + s + "\" is not ad or fd");
-    }
-  }
+  if (vm.count("linear-solver")) o.linear_solver = read_linear_solver(vm);
+  if (vm.count("jacobian")) o.jacobian = read_jacobian(vm);
   if (vm.count("end")) c.end_time_s = positive("end");
   if (vm.count("output-interval")) c.output_interval_s = positive("output-interval");
-  // Guard against output that would fill a disk before any work starts.
-  // Likewise a step that could never finish: 1e9 steps is hours even for the sphere.
-  constexpr double kMaxSteps = 1e9;
-  for (const double h : {o.fixed_step_s, o.max_step_s}) {
-    if (h > 0.0 && c.end_time_s / h > kMaxSteps) {
-      throw std::invalid_argument("end time / step would take more than 1e9 steps");
-    }
-  }
-  constexpr double kMaxRows = 2e7;
-  if (c.end_time_s / c.output_interval_s > kMaxRows) {
-    throw std::invalid_argument("end time / output interval would write more than 2e7 rows");
-  }
+  check_run_size(c);
   return c;
 }
 
