@@ -5,6 +5,7 @@ find_package(Threads REQUIRED)
 
 add_library(gnomon_montecarlo STATIC
   batch.cpp
+  case_batch.cpp
   dispersion.cpp
   journal.cpp
   random.cpp

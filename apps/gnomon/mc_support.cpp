@@ -1,11 +1,11 @@
 #include "apps/gnomon/mc_support.hpp"
 
-#include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "apps/gnomon/solver_options.hpp"
+#include "montecarlo/case_batch.hpp"
 #include "montecarlo/dispersion.hpp"
-#include "scenario/case_file.hpp"
 
 namespace po = boost::program_options;
 
@@ -13,30 +13,16 @@ namespace gnomon::cli {
 
 montecarlo::DispersionSpec load_batch_dispersions(const po::variables_map& vm,
                                                   const std::string& case_path) {
-  montecarlo::DispersionSpec spec;
-  if (vm.count("dispersions")) {
-    spec = montecarlo::load_dispersions(vm["dispersions"].as<std::string>(), false);
-  } else {
-    std::ifstream in(case_path, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    spec = montecarlo::parse_dispersions(ss.str(), case_path, true);
-  }
-  montecarlo::resolve_nominals(spec, case_path, read_overrides(vm));
-  return spec;
+  return montecarlo::load_case_dispersions(
+      case_path, read_overrides(vm),
+      vm.count("dispersions") ? std::optional(vm["dispersions"].as<std::string>()) : std::nullopt);
 }
 
 montecarlo::ScenarioFactory scenario_factory(const po::variables_map& vm,
                                              const std::string& case_path) {
-  const std::vector<runner::Override> base = read_overrides(vm);
-  // One cache for every run of the batch: the vehicle is loaded once unless a run disperses it.
-  auto cache = std::make_shared<runner::VehicleCache>();
-  return [&vm, case_path, base, cache](const std::vector<runner::Override>& dispersed) {
-    std::vector<runner::Override> all = base;
-    all.insert(all.end(), dispersed.begin(), dispersed.end());
-    return with_solver_options(
-        vm, runner::build_scenario(runner::parse_case(case_path, all), cache.get()));
-  };
+  return montecarlo::case_scenario_factory(
+      case_path, read_overrides(vm),
+      [&vm](simulator::Scenario built) { return with_solver_options(vm, built); });
 }
 
 std::string solver_settings(const simulator::Scenario& c) {

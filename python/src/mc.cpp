@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "montecarlo/batch.hpp"
+#include "montecarlo/case_batch.hpp"
 #include "montecarlo/dispersion.hpp"
 #include "montecarlo/summary_files.hpp"
 #include "python/src/bindings.hpp"
@@ -23,16 +24,7 @@ namespace {
 montecarlo::DispersionSpec batch_dispersions(const std::string& case_path,
                                              const std::vector<runner::Override>& overrides,
                                              const std::optional<std::string>& file) {
-  montecarlo::DispersionSpec spec;
-  if (file) {
-    spec = montecarlo::load_dispersions(*file, false);
-  } else {
-    std::ifstream in(case_path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    spec = montecarlo::parse_dispersions(text.str(), case_path, true);
-  }
-  montecarlo::resolve_nominals(spec, case_path, overrides);
+  montecarlo::DispersionSpec spec = montecarlo::load_case_dispersions(case_path, overrides, file);
   if (spec.parameters.empty()) {
     throw runner::CaseError(case_path +
                             ": nothing to disperse: the case has no [dispersion] and no "
@@ -82,14 +74,8 @@ py::tuple mc(const Case& c, std::uint64_t runs, std::uint64_t seed, unsigned thr
   if (threads < 1 || threads > 1024) throw std::invalid_argument("threads must be 1 to 1024");
   const std::string case_path = runner::resolve_case_path(c.source);
   const montecarlo::DispersionSpec spec = batch_dispersions(case_path, c.overrides, dispersions);
-  auto cache = std::make_shared<runner::VehicleCache>();
-  const std::vector<runner::Override> base = c.overrides;
   const montecarlo::ScenarioFactory factory =
-      [case_path, base, cache](const std::vector<runner::Override>& dispersed) {
-        std::vector<runner::Override> all = base;
-        all.insert(all.end(), dispersed.begin(), dispersed.end());
-        return runner::build_scenario(runner::parse_case(case_path, all), cache.get());
-      };
+      montecarlo::case_scenario_factory(case_path, c.overrides);
   const simulator::Scenario nominal = factory({});
   // Every dispersed key must be one the case reader knows: read it once at its nominal value.
   factory(montecarlo::as_overrides(spec, montecarlo::sample(spec, 0, 0)));
