@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -92,6 +93,208 @@ struct MpiSession {
 using montecarlo::MpiSession;
 #endif
 
+// The batch's options, checked before anything is read.
+struct BatchOptions {
+  std::uint64_t runs = 0;
+  std::string traj;
+  unsigned threads = 1;
+  montecarlo::BatchSettings settings;
+};
+
+// What is wrong with the options, or nothing.
+std::optional<std::string> read_batch_options(const po::variables_map& vm, BatchOptions& o) {
+  if (!vm.count("case")) return "no CASE given (see gnomon list)";
+  if (!vm.count("runs")) return "--runs N is required";
+  const long long runs_arg = vm["runs"].as<long long>();
+  if (runs_arg < 1 || runs_arg > 100000000) return "--runs must be between 1 and 1e8";
+  o.runs = static_cast<std::uint64_t>(runs_arg);
+  o.traj = vm["trajectories"].as<std::string>();
+  if (o.traj != "none" && o.traj != "all") {
+    return "--trajectories: \"" + o.traj + "\" is not none or all";
+  }
+  o.threads = std::max(1u, std::thread::hardware_concurrency());
+  if (vm.count("threads")) {
+    o.threads = vm["threads"].as<unsigned>();
+    if (o.threads < 1 || o.threads > 1024) return "--threads must be between 1 and 1024";
+  }
+  o.settings.seed = vm["seed"].as<unsigned long long>();
+  o.settings.keep_trajectories = o.traj == "all";
+  return std::nullopt;
+}
+
+// The case, its dispersions and the nominal run, read and checked before any run.
+struct BatchInput {
+  std::string case_path;
+  montecarlo::DispersionSpec spec;
+  simulator::Scenario nominal;
+  montecarlo::ScenarioFactory factory;
+};
+
+// Throws std::exception with the one-line error.
+BatchInput load_batch_input(const po::variables_map& vm) {
+  BatchInput in;
+  in.case_path = runner::resolve_case_path(vm["case"].as<std::string>());
+  in.spec = load_batch_dispersions(vm, in.case_path);
+  if (in.spec.parameters.empty()) {
+    throw std::invalid_argument(in.case_path +
+                                ": nothing to disperse: the case has no [dispersion] and no "
+                                "--dispersions FILE was given");
+  }
+  in.factory = scenario_factory(vm, in.case_path);
+  in.nominal = in.factory({});
+  // Every dispersed key must be one the case reader knows: read it once at its nominal value.
+  in.factory(montecarlo::as_overrides(in.spec, montecarlo::sample(in.spec, 0, 0)));
+  return in;
+}
+
+// --report-outputs (default montecarlo::default_report_outputs()); throws naming a column the
+// batch does not have.
+std::vector<std::string> read_report_outputs(const po::variables_map& vm,
+                                             const montecarlo::BatchLayout& layout,
+                                             const std::string& case_id) {
+  std::vector<std::string> report_outputs = montecarlo::default_report_outputs();
+  if (vm.count("report-outputs")) {
+    report_outputs.clear();
+    std::stringstream list(vm["report-outputs"].as<std::string>());
+    for (std::string name; std::getline(list, name, ',');) report_outputs.push_back(name);
+  }
+  for (const auto& name : report_outputs) {
+    if (std::find(layout.output_names.begin(), layout.output_names.end(), name) ==
+        layout.output_names.end()) {
+      throw std::invalid_argument("--report-outputs: \"" + name + "\" is not an output column of " +
+                                  case_id);
+    }
+  }
+  return report_outputs;
+}
+
+// The journal the runs go to: a new one, or with --resume the old one (made with the same
+// settings) and the runs it has already.
+struct JournalStart {
+  std::optional<montecarlo::Journal> journal;
+  std::vector<bool> have;
+  std::size_t resumed = 0;
+};
+
+// Fills j; throws std::exception with the one-line error.
+void open_journal(const po::variables_map& vm, const std::string& journal_path,
+                  const std::string& settings_text, std::uint64_t runs, JournalStart& j) {
+  j.have.assign(runs, false);
+  if (vm.count("resume")) {
+    const montecarlo::JournalContents old = montecarlo::read_journal(journal_path);
+    if (old.settings != settings_text) {
+      throw std::invalid_argument("--resume: " + journal_path + " was made with other settings (" +
+                                  first_difference(old.settings, settings_text) + " differs)");
+    }
+    for (const auto& r : old.runs) {
+      if (r.run < runs && !j.have[r.run]) {
+        j.have[r.run] = true;
+        ++j.resumed;
+      }
+    }
+    j.journal.emplace(montecarlo::Journal::append_to(journal_path, old.valid_bytes));
+  } else {
+    j.journal.emplace(montecarlo::Journal::create(journal_path, settings_text));
+  }
+}
+
+// Every run of the batch, from the journal (each once, in order); throws when one is missing.
+std::vector<montecarlo::RunRecord> journal_rows(const std::string& journal_path,
+                                                std::uint64_t runs) {
+  montecarlo::JournalContents all = montecarlo::read_journal(journal_path);
+  std::vector<montecarlo::RunRecord> rows(runs);
+  std::vector<bool> seen(runs, false);
+  for (auto& r : all.runs) {
+    if (r.run < runs && !seen[r.run]) {
+      seen[r.run] = true;
+      rows[r.run] = std::move(r);
+    }
+  }
+  for (std::uint64_t k = 0; k < runs; ++k) {
+    if (!seen[k])
+      throw std::runtime_error(journal_path + ": run " + std::to_string(k) + " is missing");
+  }
+  return rows;
+}
+
+// Where a batch's results go: the HDF5 file, the CSV beside it, the journal.
+struct BatchPaths {
+  std::string out, csv, journal;
+};
+
+// The HDF5 file, the CSV and (with --report) the report, from the journal's records. Returns
+// the number of failed runs; throws std::exception.
+std::size_t write_results(const po::variables_map& vm, const montecarlo::BatchLayout& layout,
+                          const BatchPaths& paths, std::uint64_t runs,
+                          const std::vector<std::pair<std::string, std::string>>& attributes,
+                          bool keep_trajectories, const std::string& case_id,
+                          const std::vector<std::string>& report_outputs) {
+  const std::vector<montecarlo::RunRecord> rows = journal_rows(paths.journal, runs);
+  std::size_t failed = 0;
+  for (const auto& r : rows) failed += montecarlo::ok(r) ? 0 : 1;
+  montecarlo::write_hdf5(paths.out, layout, rows, attributes, keep_trajectories);
+  montecarlo::write_summary_csv(paths.csv, layout, rows);
+  if (vm.count("report")) {
+    const std::string note = montecarlo::write_report(
+        vm["report"].as<std::string>(), case_id + ": Monte Carlo", layout, rows, report_outputs);
+    if (!note.empty()) std::cerr << "gnomon mc: --report: " << note << "\n";
+  }
+  return failed;
+}
+
+// The runs of `todo` on this process's threads (and, under MPI, the other ranks), each
+// record appended to the journal as it comes. Returns the wall time; a failure of the batch
+// itself (not of a run) ends every rank, with the journal kept for --resume.
+double run_todo(const MpiSession& mpi, const BatchInput& input,
+                const montecarlo::BatchLayout& layout, const BatchOptions& options,
+                const std::vector<std::uint64_t>& todo, montecarlo::Journal& journal,
+                const std::string& journal_path, bool show_progress) {
+  const montecarlo::DispersionSpec& spec = input.spec;
+  const montecarlo::ScenarioFactory& factory = input.factory;
+  const montecarlo::BatchSettings& settings = options.settings;
+  const unsigned threads = options.threads;
+  Progress progress(todo.size(), show_progress);
+  std::size_t done = 0;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    const auto consume = [&](std::vector<montecarlo::RunRecord>&& batch) {
+      journal.append(batch);
+      done += batch.size();
+      progress.update(done);
+    };
+#ifdef GNOMON_HAVE_MPI
+    if (mpi.active()) {
+      montecarlo::run_batch_root(mpi, spec, layout, factory, settings, todo, threads, consume);
+    } else {
+      montecarlo::run_batch(spec, layout, factory, settings, todo, threads, consume);
+    }
+#else
+    montecarlo::run_batch(spec, layout, factory, settings, todo, threads, consume);
+#endif
+  } catch (const std::exception& e) {
+    std::cerr << "gnomon mc: " << e.what() << "; the runs so far are kept in " << journal_path
+              << " (rerun with --resume)\n";
+    mpi.abort(1);
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+#ifdef GNOMON_HAVE_MPI
+// A rank other than 0: runs what rank 0 hands out until it says stop.
+int run_as_worker(const MpiSession& mpi, const BatchInput& input,
+                  const montecarlo::BatchLayout& layout,
+                  const montecarlo::BatchSettings& settings) {
+  // Rank 0 says whether its journal checks passed before any rank starts.
+  if (const int go = mpi.broadcast(0); go != 0) return go;
+  try {
+    montecarlo::run_batch_worker(mpi, input.spec, layout, input.factory, settings);
+  } catch (const std::exception&) {
+    mpi.abort(1);
+  }
+  return mpi.broadcast(0);
+}
+#endif
+
 }  // namespace
 
 int cmd_mc(const std::vector<std::string>& args) {
@@ -130,43 +333,22 @@ int cmd_mc(const std::vector<std::string>& args) {
     if (root) std::cout << desc;
     return 0;
   }
-  if (!vm.count("case")) return bad("no CASE given (see gnomon list)");
-  if (!vm.count("runs")) return bad("--runs N is required");
-  const long long runs_arg = vm["runs"].as<long long>();
-  if (runs_arg < 1 || runs_arg > 100000000) return bad("--runs must be between 1 and 1e8");
-  const auto runs = static_cast<std::uint64_t>(runs_arg);
-  const std::string traj = vm["trajectories"].as<std::string>();
-  if (traj != "none" && traj != "all") {
-    return bad("--trajectories: \"" + traj + "\" is not none or all");
-  }
-  unsigned threads = std::max(1u, std::thread::hardware_concurrency());
-  if (vm.count("threads")) {
-    threads = vm["threads"].as<unsigned>();
-    if (threads < 1 || threads > 1024) return bad("--threads must be between 1 and 1024");
-  }
-  montecarlo::BatchSettings settings;
-  settings.seed = vm["seed"].as<unsigned long long>();
-  settings.keep_trajectories = traj == "all";
+  BatchOptions options;
+  if (const auto problem = read_batch_options(vm, options)) return bad(*problem);
+  const std::uint64_t runs = options.runs;
+  const std::string& traj = options.traj;
+  const unsigned threads = options.threads;
+  const montecarlo::BatchSettings& settings = options.settings;
 
-  std::string case_path;
-  montecarlo::DispersionSpec spec;
-  simulator::Scenario nominal;
-  montecarlo::ScenarioFactory factory;
+  BatchInput input;
   try {
-    case_path = runner::resolve_case_path(vm["case"].as<std::string>());
-    spec = load_batch_dispersions(vm, case_path);
-    if (spec.parameters.empty()) {
-      return bad(case_path +
-                 ": nothing to disperse: the case has no [dispersion] and no --dispersions "
-                 "FILE was given");
-    }
-    factory = scenario_factory(vm, case_path);
-    nominal = factory({});
-    // Every dispersed key must be one the case reader knows: read it once at its nominal value.
-    factory(montecarlo::as_overrides(spec, montecarlo::sample(spec, 0, 0)));
+    input = load_batch_input(vm);
   } catch (const std::exception& e) {
     return bad(e.what());
   }
+  const std::string& case_path = input.case_path;
+  const montecarlo::DispersionSpec& spec = input.spec;
+  const simulator::Scenario& nominal = input.nominal;
   const std::string case_text = read_text(case_path);
   if (case_text.size() > kMaxAttributeText) {
     return bad(case_path + ": larger than 60 kB, too large to record in the HDF5 attributes");
@@ -177,17 +359,11 @@ int cmd_mc(const std::vector<std::string>& args) {
   const std::string csv_path = stem + ".csv";
   const std::string journal_path = out + ".journal";
   const montecarlo::BatchLayout layout = montecarlo::make_layout(nominal, spec);
-  std::vector<std::string> report_outputs = montecarlo::default_report_outputs();
-  if (vm.count("report-outputs")) {
-    report_outputs.clear();
-    std::stringstream list(vm["report-outputs"].as<std::string>());
-    for (std::string name; std::getline(list, name, ',');) report_outputs.push_back(name);
-  }
-  for (const auto& name : report_outputs) {
-    if (std::find(layout.output_names.begin(), layout.output_names.end(), name) ==
-        layout.output_names.end()) {
-      return bad("--report-outputs: \"" + name + "\" is not an output column of " + nominal.id);
-    }
+  std::vector<std::string> report_outputs;
+  try {
+    report_outputs = read_report_outputs(vm, layout, nominal.id);
+  } catch (const std::exception& e) {
+    return bad(e.what());
   }
   const std::string solver = solver_settings(nominal);
   std::string set_text;
@@ -200,111 +376,44 @@ int cmd_mc(const std::vector<std::string>& args) {
                 << case_text;
 
 #ifdef GNOMON_HAVE_MPI
-  if (!root) {
-    // Rank 0 says whether its journal checks passed before any rank starts.
-    if (const int go = mpi.broadcast(0); go != 0) return go;
-    try {
-      montecarlo::run_batch_worker(mpi, spec, layout, factory, settings);
-    } catch (const std::exception&) {
-      mpi.abort(1);
-    }
-    return mpi.broadcast(0);
-  }
+  if (!root) return run_as_worker(mpi, input, layout, settings);
 #endif
-  std::vector<bool> have(runs, false);
-  std::optional<montecarlo::Journal> journal;
-  std::size_t resumed = 0;
+  JournalStart started;
   try {
     // The summary CSV's target checks (and creates) the output folder before any run.
     runner::AtomicOutputFile probe(csv_path);
-    if (vm.count("resume")) {
-      const montecarlo::JournalContents old = montecarlo::read_journal(journal_path);
-      if (old.settings != settings_text.str()) {
-        return mpi.broadcast(bad("--resume: " + journal_path + " was made with other settings (" +
-                                 first_difference(old.settings, settings_text.str()) +
-                                 " differs)"));
-      }
-      for (const auto& r : old.runs) {
-        if (r.run < runs && !have[r.run]) {
-          have[r.run] = true;
-          ++resumed;
-        }
-      }
-      journal.emplace(montecarlo::Journal::append_to(journal_path, old.valid_bytes));
-    } else {
-      journal.emplace(montecarlo::Journal::create(journal_path, settings_text.str()));
-    }
+    open_journal(vm, journal_path, settings_text.str(), runs, started);
   } catch (const std::exception& e) {
     return mpi.broadcast(bad(e.what()));
   }
+  const std::vector<bool>& have = started.have;
+  std::optional<montecarlo::Journal>& journal = started.journal;
+  const std::size_t resumed = started.resumed;
   mpi.broadcast(0);
   std::vector<std::uint64_t> todo;
   for (std::uint64_t k = 0; k < runs; ++k) {
     if (!have[k]) todo.push_back(k);
   }
-  Progress progress(todo.size(), !vm.count("quiet"));
-  std::size_t done = 0;
-  const auto start = std::chrono::steady_clock::now();
-  try {
-    const auto consume = [&](std::vector<montecarlo::RunRecord>&& batch) {
-      journal->append(batch);
-      done += batch.size();
-      progress.update(done);
-    };
-#ifdef GNOMON_HAVE_MPI
-    if (mpi.active()) {
-      montecarlo::run_batch_root(mpi, spec, layout, factory, settings, todo, threads, consume);
-    } else {
-      montecarlo::run_batch(spec, layout, factory, settings, todo, threads, consume);
-    }
-#else
-    montecarlo::run_batch(spec, layout, factory, settings, todo, threads, consume);
-#endif
-  } catch (const std::exception& e) {
-    std::cerr << "gnomon mc: " << e.what() << "; the runs so far are kept in " << journal_path
-              << " (rerun with --resume)\n";
-    mpi.abort(1);
-  }
   const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      run_todo(mpi, input, layout, options, todo, *journal, journal_path, !vm.count("quiet"));
   journal.reset();
 
   // The result files are built from the journal alone, so a resumed batch gives the same.
   std::size_t failed = 0;
   try {
-    montecarlo::JournalContents all = montecarlo::read_journal(journal_path);
-    std::vector<montecarlo::RunRecord> rows(runs);
-    std::vector<bool> seen(runs, false);
-    for (auto& r : all.runs) {
-      if (r.run < runs && !seen[r.run]) {
-        seen[r.run] = true;
-        rows[r.run] = std::move(r);
-      }
-    }
-    for (std::uint64_t k = 0; k < runs; ++k) {
-      if (!seen[k])
-        throw std::runtime_error(journal_path + ": run " + std::to_string(k) + " is missing");
-      failed += montecarlo::ok(rows[k]) ? 0 : 1;
-    }
-    montecarlo::write_hdf5(out, layout, rows,
-                           {{"case_id", nominal.id},
-                            {"case_path", case_path},
-                            {"case_text", case_text},
-                            {"set", set_text},
-                            {"dispersion_spec", spec.canonical()},
-                            {"dispersion_source", spec.source},
-                            {"gnomon_version", GNOMON_VERSION},
-                            {"solver_settings", solver},
-                            {"seed", std::to_string(settings.seed)},
-                            {"trajectories", traj}},
-                           settings.keep_trajectories);
-    montecarlo::write_summary_csv(csv_path, layout, rows);
-    if (vm.count("report")) {
-      const std::string note =
-          montecarlo::write_report(vm["report"].as<std::string>(), nominal.id + ": Monte Carlo",
-                                   layout, rows, report_outputs);
-      if (!note.empty()) std::cerr << "gnomon mc: --report: " << note << "\n";
-    }
+    const std::vector<std::pair<std::string, std::string>> attributes{
+        {"case_id", nominal.id},
+        {"case_path", case_path},
+        {"case_text", case_text},
+        {"set", set_text},
+        {"dispersion_spec", spec.canonical()},
+        {"dispersion_source", spec.source},
+        {"gnomon_version", GNOMON_VERSION},
+        {"solver_settings", solver},
+        {"seed", std::to_string(settings.seed)},
+        {"trajectories", traj}};
+    failed = write_results(vm, layout, {out, csv_path, journal_path}, runs, attributes,
+                           settings.keep_trajectories, nominal.id, report_outputs);
   } catch (const std::exception& e) {
     std::cerr << "gnomon mc: " << e.what() << "\n";
     return mpi.broadcast(1);
