@@ -170,6 +170,53 @@ std::size_t bench_size(const BenchSpec& spec) {
   return spec.cases.size() * combinations(spec).size();
 }
 
+namespace {
+
+// One combination of one case, spec.repeat times: the fastest and median wall times, the last
+// run's statistics and score. A failure is recorded in the result, never thrown.
+BenchRecord bench_one(const std::string& id, const BenchSpec& spec, const Combination& k) {
+  BenchRecord rec;
+  rec.case_id = id;
+  rec.solver = k.method ? solvers::method_name(*k.method) : "";
+  std::vector<double> rows;
+  try {
+    for (int rep = 0; rep < std::max(spec.repeat, 1); ++rep) {
+      simulator::Scenario c = configured_case(id, spec, k);
+      rec.solver = solvers::method_name(c.solver.method);
+      rec.rtol = c.solver.rtol;
+      rec.atol = c.solver.atol;
+      rec.linear_solver = c.solver.linear_solver == solvers::LinearSolver::klu ? "klu" : "dense";
+      rec.jacobian = c.solver.jacobian == solvers::JacobianKind::fd ? "fd" : "ad";
+      rows.clear();
+      rows.reserve(static_cast<std::size_t>(c.end_time_s / c.output_interval_s + 2) *
+                   simulator::num_output_columns(*c.vehicle));
+      const auto start = std::chrono::steady_clock::now();
+      const simulator::RunSummary s = simulator::run(c, [&rows](std::span<const double> row) {
+        rows.insert(rows.end(), row.begin(), row.end());
+      });
+      rec.wall_times_s.push_back(
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      rec.stats = s.result.stats;
+      rec.rows = s.rows;
+      if (rep + 1 == std::max(spec.repeat, 1)) {
+        rec.ok = true;
+        score(rec, c, rows);
+      }
+    }
+  } catch (const std::exception& e) {
+    // A case file that does not load and a solver failure alike are results, not aborts.
+    rec.ok = false;
+    rec.error = e.what();
+  }
+  if (!rec.wall_times_s.empty()) {
+    rec.wall_min_s = *std::min_element(rec.wall_times_s.begin(), rec.wall_times_s.end());
+    rec.wall_median_s = median(rec.wall_times_s);
+  }
+  return rec;
+}
+
+}  // namespace
+
 std::vector<BenchRecord> run_bench(const BenchSpec& spec, const BenchProgress& progress) {
   const auto combos = combinations(spec);
   const std::size_t total = bench_size(spec);
@@ -180,45 +227,7 @@ std::vector<BenchRecord> run_bench(const BenchSpec& spec, const BenchProgress& p
     for (const auto& k : combos) {
       if (progress) progress(index, total, label(id, k));
       ++index;
-      BenchRecord rec;
-      rec.case_id = id;
-      rec.solver = k.method ? solvers::method_name(*k.method) : "";
-      std::vector<double> rows;
-      try {
-        for (int rep = 0; rep < std::max(spec.repeat, 1); ++rep) {
-          simulator::Scenario c = configured_case(id, spec, k);
-          rec.solver = solvers::method_name(c.solver.method);
-          rec.rtol = c.solver.rtol;
-          rec.atol = c.solver.atol;
-          rec.linear_solver =
-              c.solver.linear_solver == solvers::LinearSolver::klu ? "klu" : "dense";
-          rec.jacobian = c.solver.jacobian == solvers::JacobianKind::fd ? "fd" : "ad";
-          rows.clear();
-          rows.reserve(static_cast<std::size_t>(c.end_time_s / c.output_interval_s + 2) *
-                       simulator::num_output_columns(*c.vehicle));
-          const auto start = std::chrono::steady_clock::now();
-          const simulator::RunSummary s = simulator::run(c, [&rows](std::span<const double> row) {
-            rows.insert(rows.end(), row.begin(), row.end());
-          });
-          rec.wall_times_s.push_back(
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-          rec.stats = s.result.stats;
-          rec.rows = s.rows;
-          if (rep + 1 == std::max(spec.repeat, 1)) {
-            rec.ok = true;
-            score(rec, c, rows);
-          }
-        }
-      } catch (const std::exception& e) {
-        // A case file that does not load and a solver failure alike are results, not aborts.
-        rec.ok = false;
-        rec.error = e.what();
-      }
-      if (!rec.wall_times_s.empty()) {
-        rec.wall_min_s = *std::min_element(rec.wall_times_s.begin(), rec.wall_times_s.end());
-        rec.wall_median_s = median(rec.wall_times_s);
-      }
-      records.push_back(std::move(rec));
+      records.push_back(bench_one(id, spec, k));
     }
     compare_with_tightest(records, first);
     compare_with_reference(id, spec, records, first);

@@ -242,17 +242,52 @@ std::vector<const ColumnResult*> Report::not_judged() const {
   return out;
 }
 
+namespace {
+
+// Each participant's (checked) time column, and the last time they all reach.
+struct ParticipantTimes {
+  std::vector<const std::vector<double>*> columns;
+  double common_end = kInf;
+};
+
+ParticipantTimes participant_times(const std::vector<Table>& participants) {
+  ParticipantTimes t;
+  for (const auto& p : participants) {
+    t.columns.push_back(&checked_time(p));
+    t.common_end = std::min(t.common_end, t.columns.back()->back());
+  }
+  return t;
+}
+
+// Notes how many grid points our run reaches only by interpolation, or not at all (then the
+// report is incomplete).
+void note_coverage(Report& report, const Locations& ours_where) {
+  const auto grid_points = ours_where.size();
+  const auto interpolated = std::count_if(ours_where.begin(), ours_where.end(),
+                                          [](const auto& w) { return w && !w->exact; });
+  const auto uncovered =
+      std::count_if(ours_where.begin(), ours_where.end(), [](const auto& w) { return !w; });
+  if (interpolated > 0) {
+    report.notes.push_back("ours interpolated at " + std::to_string(interpolated) + " of " +
+                           std::to_string(grid_points) + " grid points (no row within 1e-9 s)");
+  }
+  report.complete = uncovered == 0;
+  if (uncovered > 0) {
+    report.notes.push_back("ours has no value at " + std::to_string(uncovered) + " of " +
+                           std::to_string(grid_points) + " grid points");
+  }
+}
+
+}  // namespace
+
 Report compare(const std::string& case_id, const Table& ours,
                const std::vector<Table>& participants, const CompareOptions& options) {
   if (participants.empty()) throw ValidationError(case_id + ": no participant trajectories");
   const auto& ours_time = checked_time(ours);
 
-  double common_end = kInf;
-  std::vector<const std::vector<double>*> part_times;
-  for (const auto& p : participants) {
-    part_times.push_back(&checked_time(p));
-    common_end = std::min(common_end, part_times.back()->back());
-  }
+  const ParticipantTimes participant_ends = participant_times(participants);
+  const double common_end = participant_ends.common_end;
+  const std::vector<const std::vector<double>*>& part_times = participant_ends.columns;
   // Our own end does not shorten the comparison: a run that stops early is incomplete.
   double end = common_end;
   if (options.t_end > 0) end = std::min(end, options.t_end);
@@ -279,23 +314,11 @@ Report compare(const std::string& case_id, const Table& ours,
   std::vector<Locations> part_where;
   for (const auto* times : part_times) part_where.push_back(locate_all(*times, kParticipantSnap));
 
-  const auto interpolated = std::count_if(ours_where.begin(), ours_where.end(),
-                                          [](const auto& w) { return w && !w->exact; });
-  const auto uncovered =
-      std::count_if(ours_where.begin(), ours_where.end(), [](const auto& w) { return !w; });
   std::ostringstream range;
   range << "compared t = 0 to " << report.t_end << " s on the 0.1 s grid (participants' common end "
         << seconds(common_end) << ", ours ends " << seconds(ours_time.back()) << ")";
   report.notes.push_back(range.str());
-  if (interpolated > 0) {
-    report.notes.push_back("ours interpolated at " + std::to_string(interpolated) + " of " +
-                           std::to_string(grid_points) + " grid points (no row within 1e-9 s)");
-  }
-  report.complete = uncovered == 0;
-  if (uncovered > 0) {
-    report.notes.push_back("ours has no value at " + std::to_string(uncovered) + " of " +
-                           std::to_string(grid_points) + " grid points");
-  }
+  note_coverage(report, ours_where);
 
   std::string missing;
   for (const auto& spec : column_specs()) {

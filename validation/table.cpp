@@ -59,6 +59,25 @@ double parse_number(std::string_view text, const std::string& path, std::size_t 
   return value;
 }
 
+// The table's columns from the header row: a repeated name keeps its first column. Returns,
+// per header field, its column index (-1 for a repeat).
+std::vector<int> read_header(const std::string& path, const std::vector<std::string>& header,
+                             Table& table) {
+  std::vector<int> target;
+  std::unordered_set<std::string> seen;
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    if (header[i].empty()) fail(path, 1, "header field " + std::to_string(i + 1) + " is empty");
+    if (!seen.insert(header[i]).second) {
+      target.push_back(-1);
+      continue;
+    }
+    target.push_back(static_cast<int>(table.names.size()));
+    table.names.emplace_back(header[i]);
+  }
+  table.columns.resize(table.names.size());
+  return target;
+}
+
 }  // namespace
 
 Table read_csv(const std::string& path) {
@@ -85,18 +104,7 @@ Table read_csv(const std::string& path) {
   // Copied, because the views into `line` die with the next getline.
   std::vector<std::string> header;
   for (const auto field : split_fields(line)) header.emplace_back(field);
-  std::vector<int> target;  // header field -> column index, -1 for a repeated name
-  std::unordered_set<std::string> seen;
-  for (std::size_t i = 0; i < header.size(); ++i) {
-    if (header[i].empty()) fail(path, 1, "header field " + std::to_string(i + 1) + " is empty");
-    if (!seen.insert(header[i]).second) {
-      target.push_back(-1);
-      continue;
-    }
-    target.push_back(static_cast<int>(table.names.size()));
-    table.names.emplace_back(header[i]);
-  }
-  table.columns.resize(table.names.size());
+  const std::vector<int> target = read_header(path, header, table);
 
   while (std::getline(in, line)) {
     ++line_no;
