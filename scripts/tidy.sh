@@ -26,7 +26,9 @@ trap 'rm -f "$log"' EXIT
 printf '%s\n' "${files[@]}" |
   # -Wno-sign-conversion: clang's -Wconversion includes it, GCC's does not, and with -Werror in
   # the compile database it would come out as an error that .clang-tidy's Checks cannot turn off.
-  xargs -P "$jobs" -I{} clang-tidy-14 -p "$build" --quiet --extra-arg=-Wno-sign-conversion {} \
+  # -Wno-unknown-warning-option: GCC-only flags in the database (-Wno-restrict) are not clang's.
+  xargs -P "$jobs" -I{} clang-tidy-14 -p "$build" --quiet --extra-arg=-Wno-sign-conversion \
+    --extra-arg=-Wno-unknown-warning-option {} \
     >"$log" 2>/dev/null
 findings=$(grep -c -E ': (warning|error): ' "$log")
 grep -E ': (warning|error): ' "$log" | sort -u

@@ -107,6 +107,52 @@ double observed_order(double e_a, double e_b, double h_a, double h_b) {
   return std::log(e_a / e_b) / std::log(h_a / h_b);
 }
 
+namespace {
+
+// Throws std::invalid_argument for a fixed-step sweep of an adaptive method or a column the
+// case does not output.
+void check_request(const simulator::Scenario& c, Sweep sweep,
+                   const std::vector<std::string>& columns) {
+  if (sweep == Sweep::fixed_step && !solvers::method_info(c.solver.method).fixed_step) {
+    throw std::invalid_argument(
+        solvers::method_name(c.solver.method) + " adapts its own step; --dt needs " +
+        solvers::method_names(" or ", [](const solvers::MethodInfo& m) { return m.fixed_step; }) +
+        " (use --rtol for a tolerance sweep)");
+  }
+  const auto ours = runner::column_names(runner::UnitSystem::nasa, c.vehicle->extra_column_names());
+  for (const auto& name : columns) {
+    if (!validation::find_column_spec(name)) {
+      throw std::invalid_argument("unknown column \"" + name + "\" (not a compared NASA column)");
+    }
+    if (std::find(ours.begin(), ours.end(), name) == ours.end()) {
+      throw std::invalid_argument("column \"" + name + "\" is not in this case's output");
+    }
+  }
+}
+
+// Each run's errors in col.column against the finest run (ref) and the participants' median;
+// NaN for a run that failed.
+void add_run_errors(ColumnConvergence& col, const validation::ColumnSpec& spec,
+                    const std::vector<ConvergenceRun>& runs,
+                    const std::vector<validation::Table>& tables, const std::vector<double>& grid,
+                    const std::vector<double>& ref, const Band& band) {
+  for (std::size_t i = 0; i < tables.size(); ++i) {
+    Errors vs_finest, vs_median;
+    if (runs[i].ok) {
+      const auto ours = sample(tables[i], col.column, grid, true);
+      vs_finest = errors_between(spec, ours, ref, &band.envelope);
+      vs_median = errors_between(spec, ours, band.median, nullptr);
+    }
+    col.finest_final.push_back(vs_finest.final_error);
+    col.finest_max.push_back(vs_finest.max_error);
+    col.finest_r.push_back(vs_finest.max_r);
+    col.median_final.push_back(vs_median.final_error);
+    col.median_max.push_back(vs_median.max_error);
+  }
+}
+
+}  // namespace
+
 ConvergenceStudy run_convergence(const simulator::Scenario& scenario, Sweep sweep,
                                  std::vector<double> values, std::vector<std::string> columns,
                                  const ConvergenceProgress& progress) {
@@ -120,32 +166,12 @@ ConvergenceStudy run_convergence(const simulator::Scenario& scenario, Sweep swee
   ConvergenceStudy study;
   study.sweep = sweep;
   std::vector<validation::Table> tables;
+  // Checked before the first run, so a typo costs no integration time.
+  check_request(scenario, sweep, columns);
+  study.case_id = scenario.id;
+  study.reference_id = scenario.reference_id;
+  study.method = solvers::method_name(scenario.solver.method);
   for (std::size_t i = 0; i < values.size(); ++i) {
-    const simulator::Scenario& c = scenario;
-    if (i == 0) {
-      if (sweep == Sweep::fixed_step && !solvers::method_info(c.solver.method).fixed_step) {
-        throw std::invalid_argument(
-            solvers::method_name(c.solver.method) + " adapts its own step; --dt needs " +
-            solvers::method_names(" or ",
-                                  [](const solvers::MethodInfo& m) { return m.fixed_step; }) +
-            " (use --rtol for a tolerance sweep)");
-      }
-      // Checked before the first run, so a typo costs no integration time.
-      const auto ours =
-          runner::column_names(runner::UnitSystem::nasa, c.vehicle->extra_column_names());
-      for (const auto& name : columns) {
-        if (!validation::find_column_spec(name)) {
-          throw std::invalid_argument("unknown column \"" + name +
-                                      "\" (not a compared NASA column)");
-        }
-        if (std::find(ours.begin(), ours.end(), name) == ours.end()) {
-          throw std::invalid_argument("column \"" + name + "\" is not in this case's output");
-        }
-      }
-      study.case_id = c.id;
-      study.reference_id = c.reference_id;
-      study.method = solvers::method_name(c.solver.method);
-    }
     const simulator::Scenario swept = with_value(scenario, sweep, values[i]);
     if (progress) progress(i, values.size(), values[i]);
     ConvergenceRun run;
@@ -180,19 +206,7 @@ ConvergenceStudy run_convergence(const simulator::Scenario& scenario, Sweep swee
     const auto ref = sample(finest, name, grid, true);
     ColumnConvergence col;
     col.column = name;
-    for (std::size_t i = 0; i < tables.size(); ++i) {
-      Errors vs_finest, vs_median;
-      if (study.runs[i].ok) {
-        const auto ours = sample(tables[i], name, grid, true);
-        vs_finest = errors_between(*spec, ours, ref, &band.envelope);
-        vs_median = errors_between(*spec, ours, band.median, nullptr);
-      }
-      col.finest_final.push_back(vs_finest.final_error);
-      col.finest_max.push_back(vs_finest.max_error);
-      col.finest_r.push_back(vs_finest.max_r);
-      col.median_final.push_back(vs_median.final_error);
-      col.median_max.push_back(vs_median.max_error);
-    }
+    add_run_errors(col, *spec, study.runs, tables, grid, ref, band);
     const double noise = roundoff_level(*spec, ref);
     col.roundoff = noise;
     for (std::size_t i = 0; i + 1 < tables.size(); ++i) {

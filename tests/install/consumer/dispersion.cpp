@@ -8,9 +8,8 @@
 
 int main() {
   namespace mc = gnomon::montecarlo;
-  mc::DispersionSpec spec =
-      mc::parse_dispersions("[dispersion]\ninitial.altitude_ft = uniform 900 1100\n",
-                            "consumer.dispersions", false);
+  mc::DispersionSpec spec = mc::parse_dispersions(
+      "[dispersion]\ninitial.altitude_ft = uniform 900 1100\n", "consumer.dispersions", false);
   spec.parameters.at(0).nominal = 1000.0;
   const double altitude_ft = mc::sample(spec, mc::run_seed(1, 1), 1).at(0);
   // The 97.5 % point of the standard normal distribution, 1.959963984540054 to 16 digits.
