@@ -494,6 +494,23 @@ void run_steps(const Program& p, std::vector<T>& values, T* stack, const Ctx<T>&
   }
 }
 
+// Inputs and constants: nothing computes them, so their perturbation is applied before the
+// program runs.
+template <class T>
+void perturb_inputs(const Model::Impl& m, std::vector<T>& values, const Perturbed& pert,
+                    const Ctx<T>& ctx) {
+  for (std::size_t k = 0; k < pert.parameters->size(); ++k) {
+    const UncertainParameter& param = (*pert.parameters)[k];
+    if (!param.point.empty()) continue;
+    const std::uint32_t var = m.parameter_var[k];
+    if (!m.variables[var].is_input) continue;
+    if (!m.variables[var].declared_input) {
+      values[var] = constant<T>(m.variables[var].initial_value, ctx);
+    }
+    perturb(values[var], param, pert.samples[k], ctx);
+  }
+}
+
 template <class T, bool kPerturbed>
 void evaluate_impl(const Model::Impl& m, std::vector<T>& values, const Perturbed& pert) {
   const Program& p = m.program;
@@ -511,19 +528,7 @@ void evaluate_impl(const Model::Impl& m, std::vector<T>& values, const Perturbed
       if (v.derivatives().size() != ctx.size) v.derivatives() = T::DerType::Zero(ctx.size);
     }
   }
-  if constexpr (kPerturbed) {
-    // Inputs and constants: nothing computes them, so the perturbation is applied here.
-    for (std::size_t k = 0; k < pert.parameters->size(); ++k) {
-      const UncertainParameter& param = (*pert.parameters)[k];
-      if (!param.point.empty()) continue;
-      const std::uint32_t var = m.parameter_var[k];
-      if (!m.variables[var].is_input) continue;
-      if (!m.variables[var].declared_input) {
-        values[var] = constant<T>(m.variables[var].initial_value, ctx);
-      }
-      perturb(values[var], param, pert.samples[k], ctx);
-    }
-  }
+  if constexpr (kPerturbed) perturb_inputs(m, values, pert, ctx);
   const std::uint32_t slots = p.max_stack + kSpill;
   if constexpr (kIsDouble<T>) {
     constexpr std::uint32_t kStack = 64 + kSpill;
