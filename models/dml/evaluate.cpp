@@ -450,6 +450,9 @@ struct Perturbed {
   const std::vector<UncertainParameter>* parameters = nullptr;
   const std::vector<std::uint32_t>* var_parameter = nullptr;
   const double* samples = nullptr;
+  const double* step_offsets = nullptr;  // per variable; null when none
+  const std::vector<std::pair<std::uint32_t, double>>* input_offsets = nullptr;
+  const std::vector<std::pair<std::uint32_t, double>>* constant_values = nullptr;
 };
 
 template <class T>
@@ -489,6 +492,7 @@ void run_steps(const Program& p, std::vector<T>& values, T* stack, const Ctx<T>&
       if (k != detail::kNone && st.kind != StepKind::kLimit) {
         perturb(out, (*pert.parameters)[k], pert.samples[k], ctx);
       }
+      if (pert.step_offsets && st.kind != StepKind::kLimit) out += pert.step_offsets[st.target];
     }
     if (st.limited) limit(out, st, ctx);
   }
@@ -523,6 +527,8 @@ void evaluate_impl(const Model::Impl& m, std::vector<T>& values, const Perturbed
       }
       perturb(values[var], param, pert.samples[k], ctx);
     }
+    for (const auto& [var, value] : *pert.constant_values) values[var] = constant<T>(value, ctx);
+    for (const auto& [var, delta] : *pert.input_offsets) values[var] += delta;
   }
   const std::uint32_t slots = p.max_stack + kSpill;
   if constexpr (kIsDouble<T>) {
@@ -560,8 +566,14 @@ void Model::evaluate(std::vector<T>& values, const Perturbation& perturbation) c
   if (perturbation.impl_ != impl_.get()) {
     throw std::invalid_argument(impl_->path + ": the perturbation was made for another model");
   }
-  const Perturbed pert{perturbation.data_.data(), &impl_->parameters, &impl_->var_parameter,
-                       perturbation.samples_.data()};
+  const Perturbed pert{
+      perturbation.data_.data(),
+      &impl_->parameters,
+      &impl_->var_parameter,
+      perturbation.samples_.data(),
+      perturbation.step_offsets_.empty() ? nullptr : perturbation.step_offsets_.data(),
+      &perturbation.input_offsets_,
+      &perturbation.constant_values_};
   evaluate_impl<T, true>(*impl_, values, pert);
 }
 

@@ -10,11 +10,13 @@
 //   v[ia] = 5.0; m.evaluate(v);                          // computes every non-input variable
 //   double cx = v[m.index("aeroBodyForceCoefficient_X")];
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/scalar.hpp"  // gnomon::AD, the second scalar evaluate() is built for
@@ -219,13 +221,26 @@ class Perturbation {
   explicit Perturbation(const Model& model);  // every parameter at its neutral sample
   void set(std::size_t parameter, double sample);
   double sample(std::size_t parameter) const { return samples_.at(parameter); }
-  void reset();  // back to neutral
+  // Adds `delta` to any variable (by index), uncertain or not: a computed variable as it is
+  // computed (before its minValue/maxValue), a declared input to what the caller passes, a
+  // constant to its value in `start` (the caller's start values, which may carry its own
+  // overrides; empty: the file's initialValue). Applied after set()'s sample of the same
+  // variable. Offsets of one variable add up.
+  void add_to_variable(std::size_t var, double delta, const std::vector<double>& start = {});
+  // Adds `delta` to point `flat` (last index fastest, as in dataTable) of Model::tables()[table].
+  // Call after set() of the same point, which would overwrite it.
+  void add_to_table_point(std::size_t table, std::size_t flat, double delta);
+  void reset();  // back to neutral, no offsets
 
  private:
   friend class Model;
   const Model::Impl* impl_;  // the Impl, not the Model: a moved Model keeps its Impl
   std::vector<double> samples_;
   std::vector<double> data_;  // the model's table data with perturbed points applied
+  // add_to_variable: per variable, the offset of a computed one (empty while there is none);
+  // inputs and constants as (variable, offset) and (variable, absolute value).
+  std::vector<double> step_offsets_;
+  std::vector<std::pair<std::uint32_t, double>> input_offsets_, constant_values_;
 };
 
 }  // namespace gnomon::dml

@@ -45,10 +45,50 @@ void Perturbation::set(std::size_t parameter, double sample) {
   if (at != detail::kNone) data_[at] = p.apply(impl_->program.data[at], sample);
 }
 
+void Perturbation::add_to_variable(std::size_t var, double delta,
+                                   const std::vector<double>& start) {
+  const auto& vars = impl_->variables;
+  if (var >= vars.size())
+    throw std::out_of_range(impl_->path + ": no variable index " + std::to_string(var));
+  const VariableInfo& v = vars[var];
+  const auto at = static_cast<std::uint32_t>(var);
+  if (!v.is_input) {
+    if (step_offsets_.empty()) step_offsets_.assign(vars.size(), 0.0);
+    step_offsets_[var] += delta;
+  } else if (v.declared_input) {
+    input_offsets_.emplace_back(at, delta);
+  } else {
+    for (auto& [i, value] : constant_values_) {
+      if (i == at) {
+        value += delta;
+        return;
+      }
+    }
+    const double base = start.size() == vars.size() ? start[var] : v.initial_value;
+    constant_values_.emplace_back(at, base + delta);
+  }
+}
+
+void Perturbation::add_to_table_point(std::size_t table, std::size_t flat, double delta) {
+  const auto& tables = impl_->tables;
+  if (table >= tables.size())
+    throw std::out_of_range(impl_->path + ": no table index " + std::to_string(table));
+  std::size_t points = 1;
+  for (const std::size_t d : tables[table].dims) points *= d;
+  if (flat >= points) {
+    throw std::out_of_range(impl_->path + ": table '" + tables[table].id + "' has " +
+                            std::to_string(points) + " points, not " + std::to_string(flat + 1));
+  }
+  data_[impl_->program.tables[table].data_begin + flat] += delta;
+}
+
 void Perturbation::reset() {
   const auto& params = impl_->parameters;
   for (std::size_t i = 0; i < params.size(); ++i) samples_[i] = params[i].neutral_sample();
   data_ = impl_->program.data;
+  step_offsets_.clear();
+  input_offsets_.clear();
+  constant_values_.clear();
 }
 
 const std::vector<UncertainParameter>& Model::uncertain_parameters() const {

@@ -131,3 +131,57 @@ TEST(Uncertainty, AdCarriesTheMultiplicativeSlope) {
 
 }  // namespace
 }  // namespace gnomon::dml
+
+namespace gnomon::dml {
+namespace {
+
+// add_to_variable / add_to_table_point: offsets of any variable or table point, with or without
+// an <uncertainty>. Nominal at x = w = 0.5: y = 5 x + 2 + 4 + f + g = 12 (the file's comment).
+TEST(Offsets, ComputedConstantAndInputVariables) {
+  const Model m = Model::load(kFile);
+  Perturbation p(m);
+  p.add_to_variable(m.index("y"), 0.25);  // computed: y itself
+  EXPECT_DOUBLE_EQ(y_at(m, &p, 0.5, 0.5), 12.25);
+  p.add_to_variable(m.index("y"), 0.25);  // offsets add up
+  EXPECT_DOUBLE_EQ(y_at(m, &p, 0.5, 0.5), 12.5);
+  p.reset();
+  p.add_to_variable(m.index("k1"), 1.0);  // constant: k1 = 6, so y gains 1 * x
+  EXPECT_DOUBLE_EQ(y_at(m, &p, 0.5, 0.5), 12.5);
+  // A second evaluation does not add the constant's offset again.
+  EXPECT_DOUBLE_EQ(y_at(m, &p, 0.5, 0.5), 12.5);
+  p.reset();
+  p.add_to_variable(m.index("x"), 0.1);  // declared input: x = 0.6, f = 2 x + w, g = 1 + x + w
+  EXPECT_DOUBLE_EQ(y_at(m, &p, 0.5, 0.5), 12.0 + 0.1 * (5.0 + 2.0 + 1.0));
+  EXPECT_DOUBLE_EQ(y_at(m, nullptr, 0.5, 0.5), 12.0);
+}
+
+TEST(Offsets, ConstantFromCallersStartValues) {
+  const Model m = Model::load(kFile);
+  std::vector<double> start = m.initial_values<double>();
+  start[m.index("k2")] = 3.0;  // the caller's own override of k2 (file: 2)
+  Perturbation p(m);
+  p.add_to_variable(m.index("k2"), 0.5, start);
+  std::vector<double> v = start;
+  v[m.index("x")] = 0.5;
+  v[m.index("w")] = 0.5;
+  m.evaluate(v, p);
+  EXPECT_DOUBLE_EQ(v[m.index("y")], 12.0 + 1.0 + 0.5);
+}
+
+TEST(Offsets, TablePoint) {
+  const Model m = Model::load(kFile);
+  std::size_t t = m.tables().size();
+  for (std::size_t i = 0; i < m.tables().size(); ++i) {
+    if (m.tables()[i].id == "T") t = i;
+  }
+  ASSERT_LT(t, m.tables().size());
+  Perturbation p(m);
+  p.add_to_table_point(t, 3, 1.0);  // T[1;1]: bilinear weight 0.25 at (0.5, 0.5)
+  EXPECT_DOUBLE_EQ(y_at(m, &p, 0.5, 0.5), 12.25);
+  EXPECT_DOUBLE_EQ(y_at(m, &p, 1.0, 1.0), 17.0 + 1.0);  // y(1,1) = 5 + 2 + 4 + 3 + 3, T[1;1] whole
+  EXPECT_THROW(p.add_to_table_point(t, 4, 1.0), std::out_of_range);
+  EXPECT_DOUBLE_EQ(y_at(m, nullptr, 0.5, 0.5), 12.0);
+}
+
+}  // namespace
+}  // namespace gnomon::dml
