@@ -6,6 +6,7 @@ find_package(Threads REQUIRED)
 add_library(gnomon_montecarlo STATIC
   batch.cpp
   dispersion.cpp
+  dml_dispersion.cpp
   journal.cpp
   random.cpp
   report.cpp

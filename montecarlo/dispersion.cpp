@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "montecarlo/random.hpp"
+#include "scenario/dml_parameters.hpp"
 
 namespace gnomon::montecarlo {
 namespace {
@@ -53,8 +54,40 @@ const char* distribution_name(Distribution d) {
       return "uniform";
     case Distribution::truncnormal:
       return "truncnormal";
+    case Distribution::dml_file:
+      return "dml_file";
   }
   return "?";
+}
+
+// Where a comment starts: '#', or ';' outside a table point's brackets (MODEL:T[1;2]).
+std::size_t comment_start(std::string_view line) {
+  int depth = 0;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (c == '[') ++depth;
+    if (c == ']' && depth > 0) --depth;
+    if (c == '#' || (c == ';' && depth == 0)) return i;
+  }
+  return std::string_view::npos;
+}
+
+// MODEL:ID or MODEL:ID[i;j]: checked against the vehicle's models by resolve_dml.
+bool valid_dml_name(const std::string& p) {
+  const auto colon = p.find(':');
+  return colon != 0 && colon + 1 < p.size() && p.find(':', colon + 1) == std::string::npos;
+}
+
+// The words of a list "a, b c" (commas or blanks between).
+std::vector<std::string> list_words(const std::vector<std::string>& rhs) {
+  std::vector<std::string> out;
+  for (const auto& w : rhs) {
+    std::stringstream ss(w);
+    for (std::string part; std::getline(ss, part, ',');) {
+      if (!part.empty()) out.push_back(part);
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -67,7 +100,14 @@ std::string exact_text(double x) {
 
 std::string DispersionSpec::canonical() const {
   std::string out = "[dispersion]\n";
+  if (!dml_uncertainty.empty()) {
+    out += "dml_uncertainty =";
+    for (const auto& w : dml_uncertainty) out += " " + w;
+    out += "\n";
+  }
   for (const auto& d : parameters) {
+    // Sampled as their DAVE-ML files say: dml_uncertainty above stands for them.
+    if (d.distribution == Distribution::dml_file) continue;
     out += d.parameter + " = " + distribution_name(d.distribution);
     if (d.distribution != Distribution::uniform) out += " " + exact_text(d.sigma);
     if (d.distribution != Distribution::normal) {
@@ -79,6 +119,10 @@ std::string DispersionSpec::canonical() const {
   for (Eigen::Index i = 0; i < correlation.rows(); ++i) {
     for (Eigen::Index j = i + 1; j < correlation.cols(); ++j) {
       if (correlation(i, j) == 0.0) continue;
+      if (parameters[static_cast<std::size_t>(i)].distribution == Distribution::dml_file ||
+          parameters[static_cast<std::size_t>(j)].distribution == Distribution::dml_file) {
+        continue;
+      }
       corr += parameters[static_cast<std::size_t>(i)].parameter + " " +
               parameters[static_cast<std::size_t>(j)].parameter + " = " +
               exact_text(correlation(i, j)) + "\n";
@@ -110,7 +154,7 @@ DispersionSpec parse_dispersions(const std::string& text, const std::string& pat
     const auto fail = [&](const std::string& m) {
       throw CaseError(path + ":" + std::to_string(line_no) + ": " + m);
     };
-    const auto hash = line.find_first_of("#;");
+    const auto hash = comment_start(line);
     if (hash != std::string_view::npos) line = line.substr(0, hash);
     line = trim(line);
     if (line.empty()) continue;
@@ -143,11 +187,21 @@ DispersionSpec parse_dispersions(const std::string& text, const std::string& pat
       continue;
     }
     if (lhs.size() != 1 || rhs.empty()) fail("expected 'PARAMETER = DISTRIBUTION ...'");
+    if (lhs[0] == "dml_uncertainty") {
+      if (spec.dml_uncertainty_line) fail("dml_uncertainty given twice");
+      spec.dml_uncertainty = list_words(rhs);
+      spec.dml_uncertainty_line = line_no;
+      continue;
+    }
     Dispersion d;
     d.parameter = lhs[0];
     d.line = line_no;
     std::string s, n, k;
-    if (!split_parameter(d.parameter, s, n, k)) {
+    if (runner::is_dml_parameter(d.parameter)) {
+      if (!valid_dml_name(d.parameter)) {
+        fail(d.parameter + ": not a DAVE-ML parameter name MODEL:ID or MODEL:TABLE[i;j]");
+      }
+    } else if (!split_parameter(d.parameter, s, n, k)) {
       fail(d.parameter + ": not a parameter name SECTION.KEY (for example initial.altitude_ft)");
     }
     for (const auto& other : spec.parameters) {
@@ -232,6 +286,7 @@ void resolve_nominals(DispersionSpec& spec, const std::string& case_path,
   runner::CaseFile cf = runner::CaseFile::load(case_path);
   for (const auto& o : overrides) cf.set(o.parameter, o.value, o.parameter + " = " + o.value);
   for (Dispersion& d : spec.parameters) {
+    if (runner::is_dml_parameter(d.parameter)) continue;  // resolve_dml
     const auto fail = [&](const std::string& m) {
       throw CaseError(spec.source + ":" + std::to_string(d.line) + ": " + d.parameter + ": " + m);
     };
@@ -283,6 +338,12 @@ std::vector<double> sample(const DispersionSpec& spec, std::uint64_t seed, std::
         out[i] = std::clamp(d.nominal + d.sigma * normal_quantile(p), d.low, d.high);
         break;
       }
+      case Distribution::dml_file:
+        // DAVE-ML's normal bounds are spreads below and above the neutral sample (equal when
+        // symmetric); a uniform PDF's are the lowest and highest sample.
+        out[i] = d.file_uniform ? d.low + (d.high - d.low) * normal_cdf(zi)
+                                : d.nominal + zi * (zi < 0.0 ? d.sigma_below : d.sigma_above);
+        break;
     }
   }
   return out;

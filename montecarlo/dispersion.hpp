@@ -16,12 +16,15 @@
 #include <string>
 #include <vector>
 
+#include "models/vehicles/vehicle.hpp"
 #include "scenario/case_file.hpp"
 #include "scenario/case_spec.hpp"
 
 namespace gnomon::montecarlo {
 
-enum class Distribution { normal, uniform, truncnormal };
+// dml_file: a DAVE-ML <uncertainty> element, sampled as its file defines it (its PDF, bounds
+// and correlations); the value is the sample, which the model applies as its effect says.
+enum class Distribution { normal, uniform, truncnormal, dml_file };
 
 struct Dispersion {
   std::string parameter;  // SECTION.KEY or event.NAME.KEY, as in docs/architecture.md
@@ -29,13 +32,24 @@ struct Dispersion {
   double sigma = 0.0;  // normal, truncnormal
   double low = 0.0;    // uniform, truncnormal
   double high = 0.0;
-  double nominal = 0.0;  // the case's value (after any --set)
+  double nominal = 0.0;  // the case's value (after any --set); a DAVE-ML parameter's neutral
   int line = 0;
+  // dml_file: normal (split at the nominal: sigma below and above) or uniform on [low, high].
+  bool file_uniform = false;
+  double sigma_below = 0.0, sigma_above = 0.0;
+  // dml_file: where its correlation comes from (Vehicle::dml_models() slot, correlation group
+  // of dml::Model::correlation(), the table point or empty for a variable).
+  std::size_t dml_slot = 0, dml_group = 0;
+  std::vector<std::size_t> dml_point;
 };
 
 struct DispersionSpec {
   std::string source;  // the file the spec was read from
   std::vector<Dispersion> parameters;
+  // dml_uncertainty = all | NAME ...: the DAVE-ML <uncertainty> elements to sample (a model
+  // MODEL, an uncertain variable or table MODEL:ID, or all); expanded by resolve_dml.
+  std::vector<std::string> dml_uncertainty;
+  int dml_uncertainty_line = 0;
   // Correlation of the underlying standard normals (a Gaussian copula), and its Cholesky factor.
   Eigen::MatrixXd correlation;
   Eigen::MatrixXd cholesky;
@@ -56,6 +70,14 @@ DispersionSpec load_dispersions(const std::string& path, bool other_sections_all
 // checks it against its distribution. Throws runner::CaseError.
 void resolve_nominals(DispersionSpec& spec, const std::string& case_path,
                       const std::vector<runner::Override>& overrides);
+
+// Checks the DAVE-ML parameters (MODEL:ID) against the vehicle's models, sets their nominal
+// (neutral) values, and appends one dml_file parameter per <uncertainty> that dml_uncertainty
+// selects, with the files' correlations. Throws runner::CaseError naming the file and line.
+void resolve_dml(DispersionSpec& spec, const models::Vehicle& vehicle);
+
+// True when the spec has DAVE-ML parameters or dml_uncertainty (resolve_dml is needed).
+bool has_dml(const DispersionSpec& spec);
 
 // The sampled values of run k (run 0: the nominal values).
 std::vector<double> sample(const DispersionSpec& spec, std::uint64_t run_seed, std::uint64_t run);

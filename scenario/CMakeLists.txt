@@ -3,6 +3,7 @@
 add_library(gnomon_scenario STATIC
   case_file.cpp
   case_schema.cpp
+  dml_parameters.cpp
   environment_reader.cpp
   parse_case.cpp
   planet_section.cpp

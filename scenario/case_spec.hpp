@@ -13,6 +13,7 @@
 #include "models/vehicles/dml_body.hpp"
 #include "models/vehicles/f16.hpp"
 #include "models/vehicles/twostage.hpp"
+#include "scenario/dml_parameters.hpp"
 #include "solvers/integrator.hpp"
 
 namespace gnomon::runner {
@@ -76,6 +77,9 @@ struct CaseSpec {
   std::vector<EventSpec> events;
   std::vector<StopSpec> stops;
   std::vector<std::string> notes;  // warnings met while reading (a harmonics file's GM, ...)
+  // Overrides of DAVE-ML parameters (MODEL:ID = VALUE, scenario/dml_parameters.hpp), checked
+  // against the vehicle's models when the scenario is built.
+  std::vector<DmlSetting> dml_settings;
 };
 
 // Where bundled cases and models live (GNOMON_DATA_DIR overrides the compiled-in source dir).
@@ -96,7 +100,8 @@ struct Override {
 
 // Reads and checks a case file completely (unknown keys are errors); throws CaseError naming
 // the file and line. Overrides are applied first, in order, and checked as the file's own
-// values are (an error names the override).
+// values are (an error names the override). An override whose name has a ':' sets a DAVE-ML
+// parameter of the vehicle (CaseSpec::dml_settings) instead of a case-file key.
 CaseSpec parse_case(const std::string& id_or_path, const std::vector<Override>& overrides = {});
 
 }  // namespace gnomon::runner

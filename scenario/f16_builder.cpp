@@ -72,10 +72,11 @@ trim::TrimOptions read_trim(const CaseFile& cf) {
 }  // namespace
 
 simulator::TrimResult trim_f16(const CaseSpec& spec, const models::F16& f16,
-                               std::span<const double> parameters,
-                               const trim::TrimOptions& options) {
+                               std::span<const double> parameters, const trim::TrimOptions& options,
+                               const models::Perturbations& perturbations) {
   try {
-    return trim::trim_level_flight(spec.environment, f16, parameters, spec.initial, options);
+    return trim::trim_level_flight(spec.environment, f16, parameters, spec.initial, options,
+                                   perturbations);
   } catch (const trim::TrimError& e) {
     throw CaseError(spec.path + ": [trim]: " + e.what());
   }
@@ -146,12 +147,13 @@ void build_f16(const CaseSpec& spec, const F16Spec& v, simulator::Scenario& sc,
                     "lateral_deviation apply to F16_control only");
   }
   std::vector<double> parameters = f16->initial_parameters();
+  sc.dml_perturbations = dml_perturbations(spec, *f16);
   if (v.trim) {
     if (v.trims_given) {
       throw CaseError(path + ": [vehicle]: throttle_trim/long_stick_trim and [trim] " +
                       "contradict each other");
     }
-    const simulator::TrimResult t = trim_f16(spec, *f16, parameters, *v.trim);
+    const simulator::TrimResult t = trim_f16(spec, *f16, parameters, *v.trim, sc.dml_perturbations);
     sc.initial.euler_rad[1] = t.pitch_rad;
     f16->apply_trim(parameters, t.long_stick, t.throttle, t.equivalent_airspeed_m_s, t.alpha_rad,
                     t.pitch_rad);

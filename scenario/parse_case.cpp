@@ -165,7 +165,18 @@ CaseSpec parse_case(const std::string& id_or_path, const std::vector<Override>& 
   CaseSpec c;
   c.path = resolve_case_path(id_or_path);
   CaseFile cf = CaseFile::load(c.path);
-  for (const Override& o : overrides) cf.set(o.parameter, o.value, o.parameter + " = " + o.value);
+  for (const Override& o : overrides) {
+    if (is_dml_parameter(o.parameter)) {
+      const auto x = parse_number(o.value);
+      if (!x) {
+        throw CaseError(c.path + ": " + o.parameter + " = " + o.value + ": \"" + o.value +
+                        "\" is not a finite number");
+      }
+      c.dml_settings.push_back(DmlSetting{o.parameter, *x});
+      continue;
+    }
+    cf.set(o.parameter, o.value, o.parameter + " = " + o.value);
+  }
   // The schema first, so a misspelt key or value gets its message before any reader trips over
   // what is missing; check_all_used() below stays as the guard for a key a reader forgot.
   check_case_schema(cf);

@@ -45,6 +45,7 @@ void build_twostage(const CaseSpec& spec, const TwoStageSpec& v, simulator::Scen
     throw CaseError(spec.path + ": [vehicle]: " + e.what());
   }
   sc.vehicle_parameters = rocket->initial_parameters();
+  sc.dml_perturbations = dml_perturbations(spec, *rocket);
   sc.vehicle = std::move(rocket);
 }
 

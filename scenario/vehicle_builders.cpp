@@ -76,7 +76,17 @@ void build_dml_body(const CaseSpec& spec, const DmlBodySpec& v, simulator::Scena
     throw CaseError(spec.path + ": [vehicle]: " + e.what());
   }
   sc.vehicle_parameters = body->initial_parameters();
+  sc.dml_perturbations = dml_perturbations(spec, *body);
   sc.vehicle = std::move(body);
+}
+
+models::Perturbations dml_perturbations(const CaseSpec& spec, const models::Vehicle& vehicle) {
+  if (spec.dml_settings.empty()) return {};
+  try {
+    return make_perturbations(vehicle, spec.dml_settings);
+  } catch (const std::invalid_argument& e) {
+    throw CaseError(spec.path + ": " + e.what());
+  }
 }
 
 VehicleSpec read_vehicle(const CaseFile& cf, const std::string& id,

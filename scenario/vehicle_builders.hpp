@@ -21,6 +21,10 @@ VehicleSpec read_vehicle(const CaseFile& cf, const std::string& id,
 // sc.trim) from the spec.
 void build_vehicle(const CaseSpec& spec, simulator::Scenario& sc, VehicleCache* cache = nullptr);
 
+// The perturbations spec.dml_settings ask for (none when it is empty). Throws CaseError naming
+// the case and the parameter.
+models::Perturbations dml_perturbations(const CaseSpec& spec, const models::Vehicle& vehicle);
+
 // A DAVE-ML model path from a case file: absolute, relative to the case file, or a bundled
 // model under <data>/models/data/.
 std::string resolve_model_path(const CaseFile& cf, const std::string& name);

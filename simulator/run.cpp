@@ -170,7 +170,8 @@ void add_turbulence_noise(events::RunLoop& loop, const environment::Turbulence& 
 RunSummary run(const Scenario& sc, const RowSink& sink) {
   const auto start = std::chrono::steady_clock::now();
   const models::Vehicle& vehicle = *sc.vehicle;
-  models::VehicleRunState state = vehicle.make_run_state(sc.vehicle_parameters);
+  models::VehicleRunState state =
+      vehicle.make_run_state(sc.vehicle_parameters, sc.dml_perturbations);
   std::vector<double> y0 = eom::initial_state(sc.initial, vehicle, sc.environment.planet);
   const environment::Turbulence& turbulence = sc.environment.turbulence;
   const std::size_t turbulence_offset = y0.size();

@@ -54,6 +54,9 @@ struct Scenario {
   eom::InitialCondition initial;  // after trim: the trimmed pitch
   std::shared_ptr<const models::Vehicle> vehicle;
   std::vector<double> vehicle_parameters;  // a run starts from these (trim applied)
+  // By slot of the vehicle's dml_models(): its perturbation in every run of this scenario (a
+  // Monte Carlo run's sampled DAVE-ML parameters), or none. Const, so runs share them.
+  std::vector<std::shared_ptr<const dml::Perturbation>> dml_perturbations;
   solvers::IntegratorOptions solver;
   std::vector<CommandEvent> time_events;
   std::vector<StopCondition> stops;

@@ -22,7 +22,14 @@ montecarlo::DispersionSpec load_batch_dispersions(const po::variables_map& vm,
     ss << in.rdbuf();
     spec = montecarlo::parse_dispersions(ss.str(), case_path, true);
   }
-  montecarlo::resolve_nominals(spec, case_path, read_overrides(vm));
+  const std::vector<runner::Override> overrides = read_overrides(vm);
+  montecarlo::resolve_nominals(spec, case_path, overrides);
+  if (montecarlo::has_dml(spec)) {
+    // The DAVE-ML parameters are the nominal vehicle's: load it once to check and expand them.
+    const simulator::Scenario nominal =
+        runner::build_scenario(runner::parse_case(case_path, overrides));
+    montecarlo::resolve_dml(spec, *nominal.vehicle);
+  }
   return spec;
 }
 

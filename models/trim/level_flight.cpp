@@ -108,7 +108,8 @@ const char* unknown_name(int i) {
 
 TrimEvaluation evaluate_trim(const eom::Environment& env, const models::F16& f16,
                              std::span<const double> parameters, const eom::InitialCondition& ic_in,
-                             double pitch_rad, double long_stick, double throttle) {
+                             double pitch_rad, double long_stick, double throttle,
+                             const models::Perturbations& perturbations) {
   eom::InitialCondition ic = ic_in;
   ic.euler_rad[1] = pitch_rad;
   TrimView view(f16);
@@ -123,7 +124,7 @@ TrimEvaluation evaluate_trim(const eom::Environment& env, const models::F16& f16
     ya[i] = AD(y[i], d);
   }
   const models::VehicleRunState run =
-      view.make_run_state(std::vector<double>(parameters.begin(), parameters.end()));
+      view.make_run_state(std::vector<double>(parameters.begin(), parameters.end()), perturbations);
   eom::Snapshot<AD> s;
   eom::derivatives<AD>(env, view, run, 0.0, ya, yd, s);
   const Vec3<AD> r = residual<AD>(s, yd);
@@ -142,14 +143,15 @@ TrimEvaluation evaluate_trim(const eom::Environment& env, const models::F16& f16
 
 LevelFlightTrim trim_level_flight(const eom::Environment& env, const models::F16& f16,
                                   std::span<const double> parameters,
-                                  const eom::InitialCondition& ic, const TrimOptions& o) {
+                                  const eom::InitialCondition& ic, const TrimOptions& o,
+                                  const models::Perturbations& perturbations) {
   const Eigen::Vector3d lo(o.alpha_min_rad, -1.0, 0.0);
   const Eigen::Vector3d hi(o.alpha_max_rad, 1.0, 1.0);
   Eigen::Vector3d x(ic.euler_rad[1], parameters[models::f16::kLongStickTrim],
                     parameters[models::f16::kThrottleTrim]);
   x = x.cwiseMax(lo).cwiseMin(hi);
   auto eval = [&](const Eigen::Vector3d& p) {
-    TrimEvaluation e = evaluate_trim(env, f16, parameters, ic, p[0], p[1], p[2]);
+    TrimEvaluation e = evaluate_trim(env, f16, parameters, ic, p[0], p[1], p[2], perturbations);
     if (!e.residual.allFinite() || !e.jacobian.allFinite()) {
       throw TrimError("trim: the model returned a non-finite acceleration at pitch " +
                       describe(0, p[0]) + ", stick " + describe(1, p[1]) + ", throttle " +
@@ -219,7 +221,7 @@ LevelFlightTrim trim_level_flight(const eom::Environment& env, const models::F16
   const std::vector<double> y = eom::initial_state(ict, view);
   std::vector<double> yd(y.size());
   const models::VehicleRunState run =
-      view.make_run_state(std::vector<double>(parameters.begin(), parameters.end()));
+      view.make_run_state(std::vector<double>(parameters.begin(), parameters.end()), perturbations);
   eom::Snapshot<double> s;
   eom::derivatives<double>(env, view, run, 0.0, y, yd, s);
   const models::F16Controls<double> u = f16.controls(s.condition, x[1], x[2], true);

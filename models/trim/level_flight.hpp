@@ -63,7 +63,8 @@ const char* unknown_name(int i);
 // their trims are the first guess for stick and throttle.
 LevelFlightTrim trim_level_flight(const eom::Environment& env, const models::F16& f16,
                                   std::span<const double> parameters,
-                                  const eom::InitialCondition& ic, const TrimOptions& options = {});
+                                  const eom::InitialCondition& ic, const TrimOptions& options = {},
+                                  const models::Perturbations& perturbations = {});
 
 // The residual and its Jacobian with respect to (pitch, stick, throttle) at one point; exposed
 // for tests.
@@ -74,6 +75,7 @@ struct TrimEvaluation {
 };
 TrimEvaluation evaluate_trim(const eom::Environment& env, const models::F16& f16,
                              std::span<const double> parameters, const eom::InitialCondition& ic,
-                             double pitch_rad, double long_stick, double throttle);
+                             double pitch_rad, double long_stick, double throttle,
+                             const models::Perturbations& perturbations = {});
 
 }  // namespace gnomon::trim

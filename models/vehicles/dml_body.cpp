@@ -43,16 +43,21 @@ void DmlBody::compute(const FlightCondition<T>& fc, VehicleLoads<T>& out) const 
   if constexpr (std::is_same_v<T, double>) {
     auto& work = static_cast<DmlBodyScratch&>(*fc.run->scratch).aero;
     aero_ports_->feed(fc, work);
-    aero_->evaluate(work);
+    evaluate_model(*aero_, work, fc.run->perturbation(0));
     coeff = aero_ports_->read(work);
   } else {
     std::vector<T> v(aero_start_.begin(), aero_start_.end());
     aero_ports_->feed(fc, v);
-    aero_->evaluate(v);
+    evaluate_model(*aero_, v, fc.run->perturbation(0));
     coeff = aero_ports_->read(v);
   }
   aero_loads(fc.air, coeff, geometry_, Vec3<T>(mass_.cm_wrt_mrc_m.cast<T>()), out.aero_force_N,
              out.aero_moment_Nm);
+}
+
+std::vector<DmlModelRef> DmlBody::dml_models() const {
+  if (!aero_) return {};
+  return {DmlModelRef{&*aero_, &aero_start_}};
 }
 
 std::unique_ptr<VehicleScratch> DmlBody::make_scratch() const {

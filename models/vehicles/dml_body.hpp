@@ -34,6 +34,8 @@ class DmlBody : public VehicleBase<DmlBody> {
   void compute(const FlightCondition<T>& fc, VehicleLoads<T>& out) const;
 
   std::unique_ptr<VehicleScratch> make_scratch() const override;
+  // The aero model (slot 0) when there is one; the inertia model is read once, when loaded.
+  std::vector<DmlModelRef> dml_models() const override;
 
  private:
   std::string name_;

@@ -159,7 +159,7 @@ void F16::compute_with_trim(const FlightCondition<T>& fc, VehicleLoads<T>& out,
     v[el_.index] = u.elevator_deg;
     v[ail_.index] = u.aileron_deg;
     v[rdr_.index] = u.rudder_deg;
-    aero_.evaluate(v);
+    evaluate_model(aero_, v, fc.run->perturbation(f16::kAeroModel));
     AeroCoefficients<T> k;
     k.body_axes = true;
     k.body_x = cx_.si(v);
@@ -174,7 +174,7 @@ void F16::compute_with_trim(const FlightCondition<T>& fc, VehicleLoads<T>& out,
     v[pwr_.index] = u.power_lever_pct;
     prop_alt_.set_si(v, fc.position.altitude_m);
     prop_mach_.set_si(v, fc.air.mach);
-    prop_.evaluate(v);
+    evaluate_model(prop_, v, fc.run->perturbation(f16::kPropModel));
     return thrust_x_.si(v);
   };
   AeroCoefficients<T> k;
@@ -253,6 +253,10 @@ std::unique_ptr<VehicleScratch> F16::make_scratch() const {
   s->prop = prop_start_;
   s->control = control_.initial_values();
   return s;
+}
+
+std::vector<DmlModelRef> F16::dml_models() const {
+  return {DmlModelRef{&aero_, &aero_start_}, DmlModelRef{&prop_, &prop_start_}};
 }
 
 void F16::apply_trim(std::span<double> p, double long_stick, double throttle, double keas_m_s,

@@ -70,6 +70,8 @@ enum Parameter : std::size_t {
   kReferenceKeas,       // m/s
   kParameterCount
 };
+// The F-16's slots in Vehicle::dml_models() (F16_inertia is read once, when loaded).
+enum DmlModel : std::size_t { kAeroModel, kPropModel };
 }  // namespace f16
 
 class F16 : public VehicleBase<F16> {
@@ -102,6 +104,7 @@ class F16 : public VehicleBase<F16> {
   void check_parameter(std::size_t index, double value_si) const override;
   std::vector<double> initial_parameters() const override;
   std::unique_ptr<VehicleScratch> make_scratch() const override;
+  std::vector<DmlModelRef> dml_models() const override;
 
   std::vector<std::string> extra_column_names() const override;
   void extra_columns(const FlightCondition<double>& fc, std::span<double> values) const override;

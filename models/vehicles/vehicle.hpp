@@ -14,6 +14,7 @@
 
 #include "core/geodesy.hpp"
 #include "core/scalar.hpp"
+#include "models/dml/model.hpp"
 
 namespace gnomon::models {
 
@@ -33,7 +34,36 @@ struct VehicleRunState {
   // Written by the right-hand side through a const VehicleRunState (pointer constness is
   // shallow on purpose: the parameters are read-only there, the scratch is not).
   std::unique_ptr<VehicleScratch> scratch;
+  // By slot of Vehicle::dml_models(): this run's perturbation of that DAVE-ML model (a Monte
+  // Carlo sample of its uncertainties, offsets of its variables), or null for the model as
+  // loaded. Const and shared: the scenario builds them once, its runs and its trim read them.
+  std::vector<std::shared_ptr<const dml::Perturbation>> perturbations;
+  const dml::Perturbation* perturbation(std::size_t slot) const {
+    return slot < perturbations.size() ? perturbations[slot].get() : nullptr;
+  }
 };
+
+// A run's perturbations of the vehicle's DAVE-ML models, by slot (null: as loaded).
+using Perturbations = std::vector<std::shared_ptr<const dml::Perturbation>>;
+
+// One of a vehicle's DAVE-ML models, for perturbing it per run: the model and the start values
+// the vehicle evaluates it from (its constant overrides applied).
+struct DmlModelRef {
+  const dml::Model* model = nullptr;
+  const std::vector<double>* start = nullptr;
+};
+
+// Evaluates `model` with the run's perturbation when there is one, as loaded otherwise (so an
+// unperturbed run is bit for bit the same as before perturbations existed).
+template <class T>
+void evaluate_model(const dml::Model& model, std::vector<T>& values,
+                    const dml::Perturbation* perturbation) {
+  if (perturbation) {
+    model.evaluate(values, *perturbation);
+  } else {
+    model.evaluate(values);
+  }
+}
 
 // Air data from the Earth-relative velocity minus the wind (the atmosphere co-rotates with the
 // Earth).
@@ -145,8 +175,12 @@ class Vehicle {
   // names events may change).
   virtual std::vector<double> initial_parameters() const { return {}; }
   virtual std::unique_ptr<VehicleScratch> make_scratch() const { return nullptr; }
-  VehicleRunState make_run_state(std::vector<double> parameters) const {
-    return VehicleRunState{std::move(parameters), make_scratch()};
+  // The DAVE-ML models a run may perturb, by slot (VehicleRunState::perturbations).
+  virtual std::vector<DmlModelRef> dml_models() const { return {}; }
+  VehicleRunState make_run_state(
+      std::vector<double> parameters,
+      std::vector<std::shared_ptr<const dml::Perturbation>> perturbations = {}) const {
+    return VehicleRunState{std::move(parameters), make_scratch(), std::move(perturbations)};
   }
   VehicleRunState make_run_state() const { return make_run_state(initial_parameters()); }
 

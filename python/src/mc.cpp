@@ -33,6 +33,11 @@ montecarlo::DispersionSpec batch_dispersions(const std::string& case_path,
     spec = montecarlo::parse_dispersions(text.str(), case_path, true);
   }
   montecarlo::resolve_nominals(spec, case_path, overrides);
+  if (montecarlo::has_dml(spec)) {
+    const simulator::Scenario nominal =
+        runner::build_scenario(runner::parse_case(case_path, overrides));
+    montecarlo::resolve_dml(spec, *nominal.vehicle);
+  }
   if (spec.parameters.empty()) {
     throw runner::CaseError(case_path +
                             ": nothing to disperse: the case has no [dispersion] and no "
