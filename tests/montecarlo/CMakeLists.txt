@@ -6,3 +6,11 @@ add_test(NAME montecarlo.cli
                  /usr/bin/python3 -m pytest -q -p no:cacheprovider
                  ${CMAKE_CURRENT_SOURCE_DIR}/test_mc.py)
 set_tests_properties(montecarlo.cli PROPERTIES TIMEOUT 300)
+
+# DAVE-ML parameters and <uncertainty> sampling (test_mc_dml.py).
+add_test(NAME montecarlo.cli_dml
+         COMMAND ${CMAKE_COMMAND} -E env GNOMON=$<TARGET_FILE:gnomon>
+                 "GNOMON_SOURCE=${CMAKE_SOURCE_DIR}"
+                 /usr/bin/python3 -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_mc_dml.py)
+set_tests_properties(montecarlo.cli_dml PROPERTIES TIMEOUT 300)
