@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "montecarlo/random.hpp"
+#include "scenario/case_schema.hpp"
 #include "scenario/dml_parameters.hpp"
 
 namespace gnomon::montecarlo {
@@ -29,9 +30,25 @@ std::vector<std::string> words(std::string_view s) {
   return out;
 }
 
-// SECTION.KEY or event.NAME.KEY -> (section, name, key); false if malformed.
-bool split_parameter(const std::string& p, std::string& section, std::string& name,
+// "KEY[i]" -> ("KEY", i); "KEY" -> ("KEY", -1); -2 for a malformed index.
+int strip_component(std::string& key) {
+  const auto open = key.find('[');
+  if (open == std::string::npos) return -1;
+  const std::string index = key.substr(open + 1, key.size() - open - 2);
+  if (key.back() != ']' || index.empty() || index.size() > 3 ||
+      index.find_first_not_of("0123456789") != std::string::npos) {
+    return -2;
+  }
+  key = key.substr(0, open);
+  return std::stoi(index);
+}
+
+// SECTION.KEY or event.NAME.KEY, each with an optional [i] -> (section, name, key); false if
+// malformed.
+bool split_parameter(const std::string& full, std::string& section, std::string& name,
                      std::string& key) {
+  std::string p = full;
+  if (strip_component(p) == -2) return false;
   const auto dot = p.find('.');
   if (dot == std::string::npos || dot == 0 || dot + 1 == p.size()) return false;
   section = p.substr(0, dot);
@@ -56,6 +73,8 @@ const char* distribution_name(Distribution d) {
       return "truncnormal";
     case Distribution::dml_file:
       return "dml_file";
+    case Distribution::per_run_seed:
+      return "per_run";
   }
   return "?";
 }
@@ -109,6 +128,10 @@ std::string DispersionSpec::canonical() const {
     // Sampled as their DAVE-ML files say: dml_uncertainty above stands for them.
     if (d.distribution == Distribution::dml_file) continue;
     out += d.parameter + " = " + distribution_name(d.distribution);
+    if (d.distribution == Distribution::per_run_seed) {
+      out += "\n";
+      continue;
+    }
     if (d.distribution != Distribution::uniform) out += " " + exact_text(d.sigma);
     if (d.distribution != Distribution::normal) {
       out += " " + exact_text(d.low) + " " + exact_text(d.high);
@@ -202,7 +225,12 @@ DispersionSpec parse_dispersions(const std::string& text, const std::string& pat
         fail(d.parameter + ": not a DAVE-ML parameter name MODEL:ID or MODEL:TABLE[i;j]");
       }
     } else if (!split_parameter(d.parameter, s, n, k)) {
-      fail(d.parameter + ": not a parameter name SECTION.KEY (for example initial.altitude_ft)");
+      fail(d.parameter +
+           ": not a parameter name SECTION.KEY or SECTION.KEY[i] (for example "
+           "initial.altitude_ft, initial.velocity_ned_ft_s[0])");
+    } else {
+      std::string bare = d.parameter;
+      d.component = strip_component(bare);
     }
     for (const auto& other : spec.parameters) {
       if (other.parameter == d.parameter) {
@@ -233,8 +261,16 @@ DispersionSpec parse_dispersions(const std::string& text, const std::string& pat
       d.sigma = x[0];
       d.low = x[1];
       d.high = x[2];
+    } else if (rhs[0] == "per_run") {
+      need(0, "per_run");
+      if (d.parameter != "turbulence.seed") {
+        fail(d.parameter + ": per_run applies to the integer seed turbulence.seed only");
+      }
+      d.distribution = Distribution::per_run_seed;
+      spec.parameters.push_back(d);
+      continue;
     } else {
-      fail(d.parameter + ": \"" + rhs[0] + "\" is not normal, uniform or truncnormal");
+      fail(d.parameter + ": \"" + rhs[0] + "\" is not normal, uniform, truncnormal or per_run");
     }
     if (d.distribution != Distribution::uniform && !(d.sigma > 0.0)) {
       fail(d.parameter + ": SIGMA must be positive");
@@ -262,6 +298,13 @@ DispersionSpec parse_dispersions(const std::string& text, const std::string& pat
                       ": correlation given twice");
     }
     seen.emplace_back(i, j);
+    for (const Eigen::Index k : {i, j}) {
+      if (spec.parameters[static_cast<std::size_t>(k)].distribution == Distribution::per_run_seed) {
+        throw CaseError(path + ":" + std::to_string(p.line) + ": " +
+                        spec.parameters[static_cast<std::size_t>(k)].parameter +
+                        ": a per_run seed has no correlation");
+      }
+    }
     spec.correlation(i, j) = spec.correlation(j, i) = p.rho;
   }
   const Eigen::LLT<Eigen::MatrixXd> llt(spec.correlation);
@@ -284,7 +327,11 @@ DispersionSpec load_dispersions(const std::string& path, bool other_sections_all
 void resolve_nominals(DispersionSpec& spec, const std::string& case_path,
                       const std::vector<runner::Override>& overrides) {
   runner::CaseFile cf = runner::CaseFile::load(case_path);
-  for (const auto& o : overrides) cf.set(o.parameter, o.value, o.parameter + " = " + o.value);
+  for (const auto& o : overrides) {
+    if (!runner::is_dml_parameter(o.parameter)) {
+      cf.set(o.parameter, o.value, o.parameter + " = " + o.value);
+    }
+  }
   for (Dispersion& d : spec.parameters) {
     if (runner::is_dml_parameter(d.parameter)) continue;  // resolve_dml
     const auto fail = [&](const std::string& m) {
@@ -298,11 +345,29 @@ void resolve_nominals(DispersionSpec& spec, const std::string& case_path,
            " does not give this key, so it has no nominal value (give it in the case or with "
            "--set, in this unit)");
     }
-    const auto x = runner::parse_number(*value);
+    const runner::KeySchema* schema = runner::find_key(section, key);
+    if (schema && schema->kind == runner::ValueKind::integer &&
+        d.distribution != Distribution::per_run_seed) {
+      fail("an integer key, and a sample is a real number" +
+           std::string(d.parameter == "turbulence.seed"
+                           ? " (turbulence.seed = per_run gives each run its own seed)"
+                           : ""));
+    }
+    std::string text = *value;
+    if (d.component >= 0) {
+      d.list_words = words(text);
+      if (static_cast<std::size_t>(d.component) >= d.list_words.size()) {
+        fail("the case's list \"" + text + "\" has " + std::to_string(d.list_words.size()) +
+             " component(s), numbered from 0");
+      }
+      text = d.list_words[static_cast<std::size_t>(d.component)];
+    }
+    const auto x = runner::parse_number(text);
     if (!x) {
-      fail("the case's value \"" + *value +
-           "\" is not one number (only scalar keys can be dispersed, not lists such as "
-           "initial.velocity_ned_ft_s)");
+      fail("the case's value \"" + text + "\" is not one number" +
+           (d.component < 0 && words(text).size() > 1
+                ? std::string(" (a list: disperse one component, ") + d.parameter + "[0])"
+                : std::string(" (keys that are words or integers cannot be dispersed)")));
     }
     d.nominal = *x;
     if (d.distribution == Distribution::truncnormal &&
@@ -338,6 +403,9 @@ std::vector<double> sample(const DispersionSpec& spec, std::uint64_t seed, std::
         out[i] = std::clamp(d.nominal + d.sigma * normal_quantile(p), d.low, d.high);
         break;
       }
+      case Distribution::per_run_seed:
+        out[i] = static_cast<double>(seed >> 11);
+        break;
       case Distribution::dml_file:
         // DAVE-ML's normal bounds are spreads below and above the neutral sample (equal when
         // symmetric); a uniform PDF's are the lowest and highest sample.
@@ -352,8 +420,29 @@ std::vector<double> sample(const DispersionSpec& spec, std::uint64_t seed, std::
 std::vector<runner::Override> as_overrides(const DispersionSpec& spec,
                                            const std::vector<double>& values) {
   std::vector<runner::Override> out;
+  // Components of one list key become one override of the whole list.
+  std::vector<std::pair<std::string, std::vector<std::string>>> lists;
   for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
-    out.push_back(runner::Override{spec.parameters[i].parameter, exact_text(values[i])});
+    const Dispersion& d = spec.parameters[i];
+    if (d.distribution == Distribution::per_run_seed) {
+      out.push_back(
+          runner::Override{d.parameter, std::to_string(static_cast<std::uint64_t>(values[i]))});
+      continue;
+    }
+    if (d.component < 0) {
+      out.push_back(runner::Override{d.parameter, exact_text(values[i])});
+      continue;
+    }
+    const std::string key = d.parameter.substr(0, d.parameter.rfind('['));
+    auto it = std::find_if(lists.begin(), lists.end(),
+                           [&](const auto& entry) { return entry.first == key; });
+    if (it == lists.end()) it = lists.insert(lists.end(), {key, d.list_words});
+    it->second[static_cast<std::size_t>(d.component)] = exact_text(values[i]);
+  }
+  for (const auto& [key, list] : lists) {
+    std::string text;
+    for (const auto& w : list) text += (text.empty() ? "" : " ") + w;
+    out.push_back(runner::Override{key, text});
   }
   return out;
 }

@@ -24,7 +24,9 @@ namespace gnomon::montecarlo {
 
 // dml_file: a DAVE-ML <uncertainty> element, sampled as its file defines it (its PDF, bounds
 // and correlations); the value is the sample, which the model applies as its effect says.
-enum class Distribution { normal, uniform, truncnormal, dml_file };
+// per_run_seed: an integer seed key (turbulence.seed) that takes each run's own seed (its top
+// 53 bits, so the float64 summary field holds it exactly); run 0 keeps the case's.
+enum class Distribution { normal, uniform, truncnormal, dml_file, per_run_seed };
 
 struct Dispersion {
   std::string parameter;  // SECTION.KEY or event.NAME.KEY, as in docs/architecture.md
@@ -34,6 +36,10 @@ struct Dispersion {
   double high = 0.0;
   double nominal = 0.0;  // the case's value (after any --set); a DAVE-ML parameter's neutral
   int line = 0;
+  // SECTION.KEY[i]: component i of a list key (initial.velocity_ned_ft_s[0]); -1 for a scalar.
+  // list_words: the case's list, whose other components a run keeps.
+  int component = -1;
+  std::vector<std::string> list_words;
   // dml_file: normal (split at the nominal: sigma below and above) or uniform on [low, high].
   bool file_uniform = false;
   double sigma_below = 0.0, sigma_above = 0.0;

@@ -438,6 +438,12 @@ constexpr KeySchema kKeys[] = {
      .default_value = "none",
      .description = "CSV mean-wind profile over altitude (linear, held beyond its ends); not "
                     "with wind_ned or wind_shear_ned."},
+    {.section = "environment",
+     .key = "wind_table_scale",
+     .default_value = "1",
+     .description = "Multiplies every wind of wind_table (how a Monte Carlo batch disperses "
+                    "the profile's strength: environment.wind_table_scale = normal 0.1); needs "
+                    "wind_table, finite."},
 
     // [turbulence]
     {.section = "turbulence",

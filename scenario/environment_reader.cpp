@@ -175,8 +175,13 @@ environment::WindModel read_wind(const CaseFile& cf) {
         cf.fail(*e, "not with wind_table (the table is the whole mean-wind profile)");
       }
     }
-    w.table = std::make_shared<const environment::WindTable>(environment::make_wind_table(
-        read_table(cf, "wind_table", environment::wind_table_columns())));
+    environment::WindTable table = environment::make_wind_table(
+        read_table(cf, "wind_table", environment::wind_table_columns()));
+    const double scale = cf.number(kEnv, "wind_table_scale").value_or(1.0);
+    for (Eigen::Vector3d& v : table.ned_m_s) v *= scale;
+    w.table = std::make_shared<const environment::WindTable>(std::move(table));
+  } else if (const CaseEntry* e = entry_of(cf, kEnv, "wind_table_scale")) {
+    cf.fail(*e, "needs wind_table (it scales the table's winds)");
   }
   return w;
 }

@@ -14,3 +14,11 @@ add_test(NAME montecarlo.cli_dml
                  /usr/bin/python3 -m pytest -q -p no:cacheprovider
                  ${CMAKE_CURRENT_SOURCE_DIR}/test_mc_dml.py)
 set_tests_properties(montecarlo.cli_dml PROPERTIES TIMEOUT 300)
+
+# List components, turbulence.seed = per_run, wind_table_scale, event times (test_mc_keys.py).
+add_test(NAME montecarlo.cli_keys
+         COMMAND ${CMAKE_COMMAND} -E env GNOMON=$<TARGET_FILE:gnomon>
+                 "GNOMON_SOURCE=${CMAKE_SOURCE_DIR}"
+                 /usr/bin/python3 -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_mc_keys.py)
+set_tests_properties(montecarlo.cli_keys PROPERTIES TIMEOUT 300)
