@@ -33,6 +33,12 @@ BatchLayout make_layout(const simulator::Scenario& nominal, const DispersionSpec
   return layout;
 }
 
+bool BatchSettings::keeps_trajectory(std::uint64_t run) const {
+  return keep_trajectories &&
+         (trajectory_runs.empty() ||
+          std::binary_search(trajectory_runs.begin(), trajectory_runs.end(), run));
+}
+
 RunRecord run_one(const DispersionSpec& spec, const BatchLayout& layout,
                   const ScenarioFactory& factory, const BatchSettings& settings, std::uint64_t k) {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -46,6 +52,7 @@ RunRecord run_one(const DispersionSpec& spec, const BatchLayout& layout,
   const std::size_t width = layout.output_names.size();
   std::vector<double> last(width, kNaN);
   bool built = false;
+  const bool keep = settings.keeps_trajectory(k);
   try {
     const simulator::Scenario sc =
         factory(k == 0 ? std::vector<runner::Override>{} : as_overrides(spec, r.inputs));
@@ -58,8 +65,7 @@ RunRecord run_one(const DispersionSpec& spec, const BatchLayout& layout,
       for (std::size_t i = 0; i < width; ++i) {
         last[i] = row[i] * runner::to_output_units(i, runner::UnitSystem::nasa);
       }
-      if (settings.keep_trajectories)
-        r.trajectory.insert(r.trajectory.end(), last.begin(), last.end());
+      if (keep) r.trajectory.insert(r.trajectory.end(), last.begin(), last.end());
     });
     r.status = "ok";
     r.outputs = last;

@@ -22,6 +22,9 @@ using ScenarioFactory =
 struct BatchSettings {
   std::uint64_t seed = 1;
   bool keep_trajectories = false;
+  // With keep_trajectories: the runs whose rows are kept, sorted; empty means every run.
+  std::vector<std::uint64_t> trajectory_runs;
+  bool keeps_trajectory(std::uint64_t run) const;
 };
 
 // The summary's columns for a batch of this scenario and these dispersions.

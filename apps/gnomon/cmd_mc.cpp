@@ -104,7 +104,9 @@ int cmd_mc(const std::vector<std::string>& args) {
       "dispersion file (default: the case's [dispersion] and [correlation])")(
       "out", po::value<std::string>(), "HDF5 file (default out/CASE_mc.h5)")(
       "trajectories", po::value<std::string>()->default_value("none"),
-      "none | all: also keep every run's rows")(
+      "none | all | K,K,...: also keep the rows of every run, or of these runs")(
+      "export", po::value<std::vector<std::string>>()->multitoken()->composing(),
+      "FORMAT DIR: also write each kept run as DIR/CASE_run_K.kml or .acmi (repeatable)")(
       "resume", "continue the batch from its journal, computing only the missing runs")(
       "report", po::value<std::string>(),
       "DIR: an HTML page with percentiles, histograms, the footprint and (with --trajectories "
@@ -136,9 +138,6 @@ int cmd_mc(const std::vector<std::string>& args) {
   if (runs_arg < 1 || runs_arg > 100000000) return bad("--runs must be between 1 and 1e8");
   const auto runs = static_cast<std::uint64_t>(runs_arg);
   const std::string traj = vm["trajectories"].as<std::string>();
-  if (traj != "none" && traj != "all") {
-    return bad("--trajectories: \"" + traj + "\" is not none or all");
-  }
   unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   if (vm.count("threads")) {
     threads = vm["threads"].as<unsigned>();
@@ -146,12 +145,17 @@ int cmd_mc(const std::vector<std::string>& args) {
   }
   montecarlo::BatchSettings settings;
   settings.seed = vm["seed"].as<unsigned long long>();
-  settings.keep_trajectories = traj == "all";
+  try {
+    read_trajectory_runs(traj, runs, settings);
+  } catch (const std::invalid_argument& e) {
+    return bad(e.what());
+  }
 
   std::string case_path;
   montecarlo::DispersionSpec spec;
   simulator::Scenario nominal;
   montecarlo::ScenarioFactory factory;
+  std::vector<std::pair<views::ExportFormat, std::string>> exports;
   try {
     case_path = runner::resolve_case_path(vm["case"].as<std::string>());
     spec = load_batch_dispersions(vm, case_path);
@@ -164,6 +168,7 @@ int cmd_mc(const std::vector<std::string>& args) {
     nominal = factory({});
     // Every dispersed key must be one the case reader knows: read it once at its nominal value.
     factory(montecarlo::as_overrides(spec, montecarlo::sample(spec, 0, 0)));
+    exports = read_mc_exports(vm, nominal, settings.keep_trajectories);
   } catch (const std::exception& e) {
     return bad(e.what());
   }
@@ -270,7 +275,7 @@ int cmd_mc(const std::vector<std::string>& args) {
   journal.reset();
 
   // The result files are built from the journal alone, so a resumed batch gives the same.
-  std::size_t failed = 0;
+  std::size_t failed = 0, exported = 0;
   try {
     montecarlo::JournalContents all = montecarlo::read_journal(journal_path);
     std::vector<montecarlo::RunRecord> rows(runs);
@@ -299,6 +304,7 @@ int cmd_mc(const std::vector<std::string>& args) {
                             {"trajectories", traj}},
                            settings.keep_trajectories);
     montecarlo::write_summary_csv(csv_path, layout, rows);
+    exported = write_mc_exports(exports, nominal, layout, rows);
     if (vm.count("report")) {
       const std::string note =
           montecarlo::write_report(vm["report"].as<std::string>(), nominal.id + ": Monte Carlo",
@@ -317,6 +323,7 @@ int cmd_mc(const std::vector<std::string>& args) {
         wall, wall > 0 ? static_cast<double>(todo.size()) / wall : 0.0, threads);
     if (mpi.active()) std::printf(" and %d more MPI ranks", mpi.size() - 1);
     std::printf("\n  wrote %s and %s\n", out.c_str(), csv_path.c_str());
+    if (exported) std::printf("  wrote %zu run exports\n", exported);
   }
   return mpi.broadcast(failed ? 1 : 0);
 }

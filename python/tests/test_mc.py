@@ -92,3 +92,26 @@ def test_mc_bad_input(batch):
         gnomon.mc(case, runs=0, dispersions=spec)
     with pytest.raises(TypeError):
         gnomon.mc(case, runs=2.5, dispersions=spec)
+
+
+def test_mc_takes_the_dave_ml_and_list_dispersions_of_the_cli(tmp_path):
+    # The same spec as gnomon mc: DAVE-ML <uncertainty> sampling, MODEL:ID offsets and list
+    # components give the CLI's summary field for field.
+    spec = tmp_path / "u.ini"
+    spec.write_text("[dispersion]\ndml_uncertainty = cannonball_uncertain_aero:CD_scale\n"
+                    "cannonball_uncertain_aero:CD_table = normal 0.01\n"
+                    "initial.velocity_ned_ft_s[1] = normal 5\n")
+    root = os.path.join(os.path.dirname(__file__), "..", "..")
+    path = os.path.abspath(os.path.join(root, "cases", "examples", "cannonball_uncertain.case"))
+    case = gnomon.load_case(path).replace(end_time_s=2)
+    ours = gnomon.mc(case, runs=12, seed=3, threads=2, dispersions=spec)
+    subprocess.run([CLI, "mc", path, "--runs", "12", "--seed", "3", "--dispersions", str(spec),
+                    "--set", "case.end_time_s=2", "--out", str(tmp_path / "u.h5")], check=True,
+                   capture_output=True, cwd=tmp_path)
+    with h5py.File(tmp_path / "u.h5") as f:
+        theirs = f["summary"][()]
+    assert list(ours.dtype.names) == list(theirs.dtype.names)
+    for name in ("cannonball_uncertain_aero:CD_scale", "cannonball_uncertain_aero:CD_table",
+                 "initial.velocity_ned_ft_s[1]", "altitudeMsl_ft", "longitude_deg"):
+        np.testing.assert_array_equal(ours[name], theirs[name], err_msg=name)
+    assert ours["cannonball_uncertain_aero:CD_scale"][0] == 1.0

@@ -122,3 +122,43 @@ def test_bad_key_dispersions_are_one_line_and_exit_2(tmp_path, case, text, messa
     assert p.returncode == 2, p.stderr
     assert p.stderr.count("\n") == 1, p.stderr
     assert re.search(message, p.stderr), p.stderr
+
+
+def test_trajectories_of_chosen_runs_and_their_exports(tmp_path):
+    (tmp_path / "s.ini").write_text("[dispersion]\ninitial.altitude_ft = normal 100\n")
+    gnomon("mc", "atmos_01", "--runs", "5", "--dispersions", "s.ini", "--end", "1",
+           "--trajectories", "3,1", "--export", "kml", "kml", "--export", "acmi", "tacview",
+           "--out", "c.h5", "-q", cwd=tmp_path)
+    with h5py.File(tmp_path / "c.h5", "r") as f:
+        assert sorted(f["trajectories"].keys()) == ["run_1", "run_3"]
+        rows = f["trajectories/run_3"][()]
+        cols = [c.decode() for c in f["trajectories"].attrs["columns"]]
+    assert sorted(os.listdir(tmp_path / "kml")) == ["atmos_01_run_1.kml", "atmos_01_run_3.kml"]
+    assert sorted(os.listdir(tmp_path / "tacview")) == ["atmos_01_run_1.acmi",
+                                                        "atmos_01_run_3.acmi"]
+    # Run 3 alone, exported by gnomon run, is the same document.
+    gnomon("run", "atmos_01", "--end", "1", "--mc-run", "3", "--dispersions", "s.ini", "-q",
+           "-o", "r3.csv", "--export", "kml", "r3.kml", cwd=tmp_path)
+    ours = (tmp_path / "kml" / "atmos_01_run_3.kml").read_text()
+    theirs = (tmp_path / "r3.kml").read_text()
+    # The placemark's name carries the run number; the track itself must be identical.
+    def coords(text):
+        return re.findall(r"<gx:coord>[^<]*</gx:coord>|<coordinates>[^<]*</coordinates>", text)
+    assert coords(ours) and coords(ours) == coords(theirs)
+    assert len(rows) == 11 and cols[0] == "time"
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--trajectories", "7"], r"--trajectories: \"7\" is not none, all or a run number"),
+    (["--trajectories", "x"], r"--trajectories: \"x\""),
+    (["--export", "kml", "d"], r"--export needs the runs' rows"),
+    (["--trajectories", "all", "--export", "svg", "d"], r"--export: "),
+])
+def test_bad_trajectory_and_export_options_exit_2(tmp_path, args, message):
+    (tmp_path / "s.ini").write_text("[dispersion]\ninitial.altitude_ft = normal 100\n")
+    p = gnomon("mc", "atmos_01", "--runs", "3", "--dispersions", "s.ini", "--end", "0.1", *args,
+               cwd=tmp_path, check=False)
+    assert p.returncode == 2, p.stderr
+    assert p.stderr.count("\n") == 1, p.stderr
+    assert re.search(message, p.stderr), p.stderr
+    assert not (tmp_path / "out").exists() or not any((tmp_path / "out").iterdir())

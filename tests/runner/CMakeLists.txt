@@ -26,3 +26,7 @@ gtest_discover_tests(concurrent_runs_test TEST_PREFIX runner.)
 add_executable(vehicle_cache_test vehicle_cache_test.cpp)
 target_link_libraries(vehicle_cache_test PRIVATE gnomon_scenario GTest::gtest_main)
 gtest_discover_tests(vehicle_cache_test TEST_PREFIX runner.)
+
+add_executable(dml_parameters_test dml_parameters_test.cpp)
+target_link_libraries(dml_parameters_test PRIVATE gnomon_scenario GTest::gtest_main)
+gtest_discover_tests(dml_parameters_test TEST_PREFIX runner.)
