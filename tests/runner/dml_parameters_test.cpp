@@ -8,6 +8,7 @@
 #include "core/units.hpp"
 #include "models/vehicles/dml_body.hpp"
 #include "models/vehicles/f16.hpp"
+#include "scenario/case_file.hpp"
 #include "scenario/scenario_builder.hpp"
 
 namespace gnomon::runner {
