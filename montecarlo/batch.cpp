@@ -54,9 +54,14 @@ RunRecord run_one(const DispersionSpec& spec, const BatchLayout& layout,
   bool built = false;
   const bool keep = settings.keeps_trajectory(k);
   try {
-    const simulator::Scenario sc =
+    simulator::Scenario sc =
         factory(k == 0 ? std::vector<runner::Override>{} : as_overrides(spec, r.inputs));
     built = true;
+    // A run whose rows are not kept needs only its last one. The rows a run writes do not
+    // change its integration (tests/runner/output_grid_test.cpp), so rows at 0 and the end
+    // give the same final row at a tenth of the output cost. Not with a [stop]: the run ends
+    // between rows there, and its last row is the last one of the case's own grid.
+    if (!keep && sc.stops.empty()) sc.output_interval_s = sc.end_time_s;
     if (simulator::num_output_columns(*sc.vehicle) != width) {
       throw std::runtime_error("the dispersed scenario has other output columns than the nominal");
     }

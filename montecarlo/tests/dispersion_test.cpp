@@ -49,11 +49,18 @@ TEST(Dispersion, ErrorsNameTheFileAndLine) {
             "d.ini:2: initial.altitude_ft: SIGMA must be positive");
   EXPECT_EQ(error_of("[dispersion]\na.b = uniform 2 1\n"), "d.ini:2: a.b: LOW must be below HIGH");
   EXPECT_EQ(error_of("[dispersion]\na.b = gamma 2\n"),
-            "d.ini:2: a.b: \"gamma\" is not normal, uniform or truncnormal");
+            "d.ini:2: a.b: \"gamma\" is not normal, uniform, truncnormal or per_run");
   EXPECT_EQ(error_of("[dispersion]\na.b = normal\n"), "d.ini:2: a.b: expected 'normal SIGMA'");
   EXPECT_EQ(error_of("[dispersion]\naltitude = normal 1\n"),
-            "d.ini:2: altitude: not a parameter name SECTION.KEY (for example "
-            "initial.altitude_ft)");
+            "d.ini:2: altitude: not a parameter name SECTION.KEY or SECTION.KEY[i] (for example "
+            "initial.altitude_ft, initial.velocity_ned_ft_s[0])");
+  EXPECT_EQ(error_of("[dispersion]\na.b = per_run\n"),
+            "d.ini:2: a.b: per_run applies to the integer seed turbulence.seed only");
+  EXPECT_EQ(error_of("[dispersion]\nturbulence.seed = per_run\na.b = normal 1\n[correlation]\n"
+                     "turbulence.seed a.b = 0.5\n"),
+            "d.ini:5: turbulence.seed: a per_run seed has no correlation");
+  EXPECT_EQ(error_of("[dispersion]\ndml_uncertainty = all\ndml_uncertainty = M\n"),
+            "d.ini:3: dml_uncertainty given twice");
   EXPECT_EQ(error_of("[dispersion]\na.b = normal 1\na.b = normal 2\n"),
             "d.ini:3: a.b: given twice (first on line 2)");
   EXPECT_EQ(error_of("[case]\n"),
@@ -149,6 +156,40 @@ TEST(Sample, RunZeroIsTheNominal) {
   EXPECT_EQ(sample(s, run_seed(1, 0), 0), std::vector<double>{31000.5});
   EXPECT_EQ(as_overrides(s, {0.1})[0].value, "0.1");
   EXPECT_EQ(std::stod(as_overrides(s, {0.1 + 0.2})[0].value), 0.1 + 0.2);
+}
+
+}  // namespace
+}  // namespace gnomon::montecarlo
+
+namespace gnomon::montecarlo {
+namespace {
+
+// A table point's ';' is not a comment, list components combine into one override of the list,
+// and dml_uncertainty is a list of names.
+TEST(Dispersion, DaveMlNamesListComponentsAndSeeds) {
+  const DispersionSpec spec = parse_dispersions(
+      "[dispersion]\nM:T[1;2] = normal 0.5 ; a comment\nturbulence.seed = per_run\n"
+      "dml_uncertainty = M:a, M:b all\n",
+      "d.ini", false);
+  ASSERT_EQ(spec.parameters.size(), 2u);
+  EXPECT_EQ(spec.parameters[0].parameter, "M:T[1;2]");
+  EXPECT_EQ(spec.parameters[1].distribution, Distribution::per_run_seed);
+  EXPECT_EQ(spec.dml_uncertainty, (std::vector<std::string>{"M:a", "M:b", "all"}));
+  EXPECT_TRUE(has_dml(spec));
+  // Run 0 keeps the nominal; run k's seed is its run seed's top 53 bits.
+  EXPECT_EQ(sample(spec, 0x123456789abcdef0u, 3)[1],
+            static_cast<double>(0x123456789abcdef0u >> 11));
+
+  DispersionSpec lists = parse_dispersions(
+      "[dispersion]\ninitial.velocity_ned_ft_s[2] = normal 1\ninitial.velocity_ned_ft_s[0] = "
+      "normal 1\n",
+      "d.ini", false);
+  EXPECT_EQ(lists.parameters[0].component, 2);
+  for (auto& d : lists.parameters) d.list_words = {"400", "400", "0"};
+  const auto o = as_overrides(lists, {-1.5, 401.25});
+  ASSERT_EQ(o.size(), 1u);
+  EXPECT_EQ(o[0].parameter, "initial.velocity_ned_ft_s");
+  EXPECT_EQ(o[0].value, "401.25 400 -1.5");
 }
 
 }  // namespace

@@ -121,7 +121,7 @@ TEST(CaseSchema, ListsOnlyWhatTheReadersRead) {
        {{"environment.atmosphere", "table"},
         {"environment.atmosphere_table", atmosphere_csv},
         {"environment.gamma", "1.4"}}},
-      {"atmos_01", {{"environment.wind_table", wind_csv}}},
+      {"atmos_01", {{"environment.wind_table", wind_csv}, {"environment.wind_table_scale", "1.5"}}},
       {"atmos_01", {{"environment.wind_ned_kt", "0 5 0"}}},
       {"atmos_01", {{"turbulence.model", "none"}}},
       {"atmos_01",
