@@ -27,6 +27,7 @@ class TrimView final : public models::VehicleBase<TrimView> {
   std::unique_ptr<models::VehicleScratch> make_scratch() const override {
     return f16_.make_scratch();
   }
+  void prepare_run(models::VehicleRunState& run) const override { f16_.prepare_run(run); }
 
   template <class T>
   void compute(const models::FlightCondition<T>& fc, models::VehicleLoads<T>& out) const {

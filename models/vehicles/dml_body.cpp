@@ -1,5 +1,7 @@
 #include "models/vehicles/dml_body.hpp"
 
+#include <optional>
+
 #include "models/vehicles/aero_coefficients.hpp"
 
 namespace gnomon::models {
@@ -8,16 +10,21 @@ namespace {
 // The aero work vector the double right-hand side reuses; one per run.
 struct DmlBodyScratch final : VehicleScratch {
   std::vector<double> aero;
+  std::optional<MassProperties<double>> mass;  // with a perturbed inertia model
 };
 
 }  // namespace
 
 DmlBody::DmlBody(const DmlBodyConfig& c) : name_(c.name) {
-  const dml::Model inertia = dml::Model::load(c.inertia_path);
-  std::vector<double> iv = inertia.initial_values<double>();
-  for (const auto& [var, value] : c.inertia_overrides) override_constant(inertia, iv, var, value);
-  inertia.evaluate(iv);
-  mass_ = MassPropertiesPorts(inertia).read(iv);
+  inertia_.emplace(dml::Model::load(c.inertia_path));
+  inertia_ports_.emplace(*inertia_);
+  inertia_start_ = inertia_->initial_values<double>();
+  for (const auto& [var, value] : c.inertia_overrides) {
+    override_constant(*inertia_, inertia_start_, var, value);
+  }
+  std::vector<double> iv = inertia_start_;
+  inertia_->evaluate(iv);
+  mass_ = inertia_ports_->read(iv);
 
   if (!c.aero_path.empty()) {
     aero_.emplace(dml::Model::load(c.aero_path));
@@ -36,8 +43,9 @@ DmlBody::DmlBody(const DmlBodyConfig& c) : name_(c.name) {
 
 template <class T>
 void DmlBody::compute(const FlightCondition<T>& fc, VehicleLoads<T>& out) const {
-  out.mass_kg = T(mass_.mass_kg);
-  out.inertia_kg_m2 = mass_.inertia_kg_m2.cast<T>();
+  const MassProperties<double>& mass = mass_of(*fc.run);
+  out.mass_kg = T(mass.mass_kg);
+  out.inertia_kg_m2 = mass.inertia_kg_m2.cast<T>();
   if (!aero_ || fc.air.vacuum) return;
   AeroCoefficients<T> coeff;
   if constexpr (std::is_same_v<T, double>) {
@@ -51,13 +59,28 @@ void DmlBody::compute(const FlightCondition<T>& fc, VehicleLoads<T>& out) const 
     evaluate_model(*aero_, v, fc.run->perturbation(0));
     coeff = aero_ports_->read(v);
   }
-  aero_loads(fc.air, coeff, geometry_, Vec3<T>(mass_.cm_wrt_mrc_m.cast<T>()), out.aero_force_N,
+  aero_loads(fc.air, coeff, geometry_, Vec3<T>(mass.cm_wrt_mrc_m.cast<T>()), out.aero_force_N,
              out.aero_moment_Nm);
 }
 
 std::vector<DmlModelRef> DmlBody::dml_models() const {
-  if (!aero_) return {};
-  return {DmlModelRef{&*aero_, &aero_start_}};
+  std::vector<DmlModelRef> out;
+  if (aero_) out.push_back(DmlModelRef{&*aero_, &aero_start_});
+  out.push_back(DmlModelRef{&*inertia_, &inertia_start_});
+  return out;
+}
+
+void DmlBody::prepare_run(VehicleRunState& run) const {
+  if (const dml::Perturbation* p = run.perturbation(inertia_slot())) {
+    std::vector<double> v = inertia_start_;
+    inertia_->evaluate(v, *p);
+    static_cast<DmlBodyScratch&>(*run.scratch).mass = inertia_ports_->read(v);
+  }
+}
+
+const MassProperties<double>& DmlBody::mass_of(const VehicleRunState& run) const {
+  if (!run.perturbation(inertia_slot())) return mass_;
+  return *static_cast<const DmlBodyScratch&>(*run.scratch).mass;
 }
 
 std::unique_ptr<VehicleScratch> DmlBody::make_scratch() const {

@@ -34,8 +34,9 @@ class DmlBody : public VehicleBase<DmlBody> {
   void compute(const FlightCondition<T>& fc, VehicleLoads<T>& out) const;
 
   std::unique_ptr<VehicleScratch> make_scratch() const override;
-  // The aero model (slot 0) when there is one; the inertia model is read once, when loaded.
+  // The aero model (slot 0) when there is one, then the inertia model.
   std::vector<DmlModelRef> dml_models() const override;
+  void prepare_run(VehicleRunState& run) const override;
 
  private:
   std::string name_;
@@ -43,7 +44,12 @@ class DmlBody : public VehicleBase<DmlBody> {
   std::optional<AeroPorts> aero_ports_;
   std::vector<double> aero_start_;  // initial values with overrides applied
   ReferenceGeometry geometry_;
+  std::optional<dml::Model> inertia_;  // optional only to be set in the constructor's body
+  std::optional<MassPropertiesPorts> inertia_ports_;
+  std::vector<double> inertia_start_;  // initial values with overrides applied
   MassProperties<double> mass_;
+  std::size_t inertia_slot() const { return aero_ ? 1 : 0; }
+  const MassProperties<double>& mass_of(const VehicleRunState& run) const;
 };
 
 }  // namespace gnomon::models

@@ -1,6 +1,7 @@
 #include "models/vehicles/f16.hpp"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "core/rotation.hpp"
@@ -13,14 +14,19 @@ namespace {
 // The double right-hand side's work vectors, one set per run.
 struct F16Scratch final : VehicleScratch {
   std::vector<double> aero, prop, control;
+  std::optional<MassProperties<double>> mass;  // with a perturbed F16_inertia
 };
 
-MassProperties<double> f16_mass(const std::string& path, double cg_percent_mac) {
-  const dml::Model inertia = dml::Model::load(path);
+std::vector<double> inertia_start(const dml::Model& inertia, double cg_percent_mac) {
   std::vector<double> v = inertia.initial_values<double>();
   override_constant(inertia, v, "vrsPositionOfCM", cg_percent_mac);
-  inertia.evaluate(v);
-  return MassPropertiesPorts(inertia).read(v);
+  return v;
+}
+
+MassProperties<double> evaluate_mass(const dml::Model& inertia, const MassPropertiesPorts& ports,
+                                     std::vector<double> v, const dml::Perturbation* p) {
+  evaluate_model(inertia, v, p);
+  return ports.read(v);
 }
 
 // Earth rate in body axes, from the attitude relative to NED and the geodetic latitude.
@@ -39,7 +45,10 @@ Vec3<T> earth_rate_body(const FlightCondition<T>& fc) {
 
 F16::F16(const F16Config& c)
     : config_(c),
-      mass_(f16_mass(c.inertia_path, c.cg_percent_mac)),
+      inertia_(dml::Model::load(c.inertia_path)),
+      inertia_ports_(inertia_),
+      inertia_start_(inertia_start(inertia_, c.cg_percent_mac)),
+      mass_(evaluate_mass(inertia_, inertia_ports_, inertia_start_, nullptr)),
       aero_(dml::Model::load(c.aero_path)),
       prop_(dml::Model::load(c.prop_path)),
       control_(c.control_path),
@@ -144,8 +153,9 @@ template <class T>
 void F16::compute_with_trim(const FlightCondition<T>& fc, VehicleLoads<T>& out,
                             const T& long_stick_trim, const T& throttle_trim,
                             bool open_loop) const {
-  out.mass_kg = T(mass_.mass_kg);
-  out.inertia_kg_m2 = mass_.inertia_kg_m2.cast<T>();
+  const MassProperties<double>& mass = mass_of(*fc.run);
+  out.mass_kg = T(mass.mass_kg);
+  out.inertia_kg_m2 = mass.inertia_kg_m2.cast<T>();
   const F16Controls<T> u = controls(fc, long_stick_trim, throttle_trim, open_loop);
 
   const Vec3<T> w_air = body_rates(fc, config_.aero_rates);
@@ -192,7 +202,7 @@ void F16::compute_with_trim(const FlightCondition<T>& fc, VehicleLoads<T>& out,
     thrust = feed_prop(vp);
   }
   if (!fc.air.vacuum) {
-    aero_loads(fc.air, k, geometry_, Vec3<T>(mass_.cm_wrt_mrc_m.cast<T>()), out.aero_force_N,
+    aero_loads(fc.air, k, geometry_, Vec3<T>(mass.cm_wrt_mrc_m.cast<T>()), out.aero_force_N,
                out.aero_moment_Nm);
   }
   // F16_prop's other force and moment outputs are constant zero: the thrust line passes
@@ -256,7 +266,20 @@ std::unique_ptr<VehicleScratch> F16::make_scratch() const {
 }
 
 std::vector<DmlModelRef> F16::dml_models() const {
-  return {DmlModelRef{&aero_, &aero_start_}, DmlModelRef{&prop_, &prop_start_}};
+  return {DmlModelRef{&aero_, &aero_start_}, DmlModelRef{&prop_, &prop_start_},
+          DmlModelRef{&inertia_, &inertia_start_}};
+}
+
+void F16::prepare_run(VehicleRunState& run) const {
+  if (const dml::Perturbation* p = run.perturbation(f16::kInertiaModel)) {
+    static_cast<F16Scratch&>(*run.scratch).mass =
+        evaluate_mass(inertia_, inertia_ports_, inertia_start_, p);
+  }
+}
+
+const MassProperties<double>& F16::mass_of(const VehicleRunState& run) const {
+  if (!run.perturbation(f16::kInertiaModel)) return mass_;
+  return *static_cast<const F16Scratch&>(*run.scratch).mass;
 }
 
 void F16::apply_trim(std::span<double> p, double long_stick, double throttle, double keas_m_s,

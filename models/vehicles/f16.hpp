@@ -70,8 +70,8 @@ enum Parameter : std::size_t {
   kReferenceKeas,       // m/s
   kParameterCount
 };
-// The F-16's slots in Vehicle::dml_models() (F16_inertia is read once, when loaded).
-enum DmlModel : std::size_t { kAeroModel, kPropModel };
+// The F-16's slots in Vehicle::dml_models().
+enum DmlModel : std::size_t { kAeroModel, kPropModel, kInertiaModel };
 }  // namespace f16
 
 class F16 : public VehicleBase<F16> {
@@ -105,6 +105,9 @@ class F16 : public VehicleBase<F16> {
   std::vector<double> initial_parameters() const override;
   std::unique_ptr<VehicleScratch> make_scratch() const override;
   std::vector<DmlModelRef> dml_models() const override;
+  void prepare_run(VehicleRunState& run) const override;
+  // This run's mass properties: F16_inertia's, or those of its perturbation.
+  const MassProperties<double>& mass_of(const VehicleRunState& run) const;
 
   std::vector<std::string> extra_column_names() const override;
   void extra_columns(const FlightCondition<double>& fc, std::span<double> values) const override;
@@ -126,6 +129,9 @@ class F16 : public VehicleBase<F16> {
   Vec3<T> body_rates(const FlightCondition<T>& fc, BodyRateFrame frame) const;
 
   F16Config config_;
+  dml::Model inertia_;
+  MassPropertiesPorts inertia_ports_;
+  std::vector<double> inertia_start_;  // vrsPositionOfCM set to the configuration's CG
   MassProperties<double> mass_;
   dml::Model aero_, prop_;
   F16ControlLaw control_;

@@ -180,8 +180,13 @@ class Vehicle {
   VehicleRunState make_run_state(
       std::vector<double> parameters,
       std::vector<std::shared_ptr<const dml::Perturbation>> perturbations = {}) const {
-    return VehicleRunState{std::move(parameters), make_scratch(), std::move(perturbations)};
+    VehicleRunState run{std::move(parameters), make_scratch(), std::move(perturbations)};
+    prepare_run(run);
+    return run;
   }
+  // Work a run's perturbations need once, before its first right-hand side (mass properties
+  // from a perturbed inertia model), kept in its scratch.
+  virtual void prepare_run(VehicleRunState& /*run*/) const {}
   VehicleRunState make_run_state() const { return make_run_state(initial_parameters()); }
 
   // Extra output columns after NASA's (controls, mass, ...), in SI; name with unit suffix.

@@ -10,6 +10,7 @@
 #include "models/vehicles/f16.hpp"
 #include "scenario/case_file.hpp"
 #include "scenario/scenario_builder.hpp"
+#include "simulator/run.hpp"
 
 namespace gnomon::runner {
 namespace {
@@ -26,7 +27,8 @@ TEST(DmlParameters, NamesResolveToVariablesTablePointsAndUncertainties) {
   EXPECT_EQ(by_name.index, by_id.index);
   EXPECT_EQ(by_name.slot, models::f16::kAeroModel);
   EXPECT_EQ(find_dml_parameter(*f16, "F16_prop:thrustBodyForce_X").slot, models::f16::kPropModel);
-  EXPECT_THROW(find_dml_parameter(*f16, "F16_inertia:mass"), std::invalid_argument);
+  EXPECT_EQ(find_dml_parameter(*f16, "F16_inertia:XMASS").slot, models::f16::kInertiaModel);
+  EXPECT_THROW(find_dml_parameter(*f16, "F16_control:anything"), std::invalid_argument);
   EXPECT_THROW(find_dml_parameter(*f16, "F16_aero:nothing"), std::invalid_argument);
 
   const auto ball = vehicle_of(data_dir() + "/cases/examples/cannonball_uncertain.case");
@@ -44,8 +46,9 @@ TEST(DmlParameters, AnOffsetOfTheDragCoefficientChangesTheDragByQSDelta) {
   const double delta = 0.03;
   const models::Perturbations p =
       make_perturbations(*ball, {DmlSetting{"cannonball_aero:CD", delta}});
-  ASSERT_EQ(p.size(), 1u);
+  ASSERT_EQ(p.size(), 2u);  // aero, inertia
   ASSERT_TRUE(p[0]);
+  EXPECT_FALSE(p[1]);
   const double q_Pa = 5000.0, area_m2 = 0.1963495 * units::ft * units::ft;
   const auto drag_N = [&](const models::Perturbations& perturbations) {
     const models::VehicleRunState run = ball->make_run_state({}, perturbations);
@@ -65,11 +68,48 @@ TEST(DmlParameters, AnOffsetOfTheDragCoefficientChangesTheDragByQSDelta) {
 TEST(DmlParameters, OnlyAScenarioWithSettingsCarriesPerturbations) {
   EXPECT_TRUE(build_scenario(parse_case("atmos_06")).dml_perturbations.empty());
   const auto sc = build_scenario(parse_case("atmos_11", {{"F16_prop:thrustBodyForce_X", "10"}}));
-  ASSERT_EQ(sc.dml_perturbations.size(), 2u);
+  ASSERT_EQ(sc.dml_perturbations.size(), 3u);  // aero, prop, inertia
   EXPECT_FALSE(sc.dml_perturbations[models::f16::kAeroModel]);
   EXPECT_TRUE(sc.dml_perturbations[models::f16::kPropModel]);
   EXPECT_THROW(build_scenario(parse_case("atmos_11", {{"F16_aero:cx", "x"}})), CaseError);
   EXPECT_THROW(build_scenario(parse_case("atmos_11", {{"F16_foo:cx", "1"}})), CaseError);
+}
+
+}  // namespace
+}  // namespace gnomon::runner
+
+namespace gnomon::runner {
+namespace {
+
+std::vector<double> final_row(const simulator::Scenario& sc) {
+  std::vector<double> last;
+  simulator::run(sc, [&](std::span<const double> row) { last.assign(row.begin(), row.end()); });
+  return last;
+}
+
+// An offset of an inertia model's constant is the same run, to the bit, as the case's own value
+// for it: the F-16's CG (vrsPositionOfCM = cg_percent_mac) and the cannonball's mass. The
+// masses are computed once per run, in the run's scratch.
+TEST(DmlParameters, InertiaOffsetsEqualTheCasesOwnValues) {
+  const std::vector<Override> shorter = {{"case.end_time_s", "2"}};
+  auto with = [&](std::vector<Override> more) {
+    more.insert(more.begin(), shorter.begin(), shorter.end());
+    return build_scenario(parse_case("atmos_13p1", more));
+  };
+  const auto cg26 = with({{"vehicle.cg_percent_mac", "26"}});
+  const auto offset = with({{"F16_inertia:vrsPositionOfCM", "1"}});
+  const auto nominal = with({});
+  EXPECT_EQ(final_row(cg26), final_row(offset));
+  EXPECT_NE(final_row(nominal), final_row(offset));
+  EXPECT_EQ(cg26.trim->pitch_rad, offset.trim->pitch_rad);  // trimmed with the perturbed CG
+
+  const auto ball = [&](std::vector<Override> more) {
+    more.insert(more.begin(), {"case.end_time_s", "5"});
+    return final_row(build_scenario(parse_case("atmos_06", more)));
+  };
+  EXPECT_EQ(ball({{"vehicle.inertia_override", "XMASS 1.5"}}),
+            ball({{"cannonball_inertia:XMASS", "0.5"}}));  // the file's 1 slug + 0.5
+  EXPECT_NE(ball({}), ball({{"cannonball_inertia:XMASS", "0.5"}}));
 }
 
 }  // namespace
