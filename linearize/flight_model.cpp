@@ -32,11 +32,12 @@ eom::Environment mean_wind(eom::Environment env) {
 
 FlightModel::FlightModel(const eom::Environment& env,
                          std::shared_ptr<const models::Vehicle> vehicle, double t_s,
-                         std::vector<double> parameters)
+                         std::vector<double> parameters,
+                         std::vector<std::shared_ptr<const dml::Perturbation>> perturbations)
     : env_(mean_wind(env)),
       vehicle_(std::move(vehicle)),
       t_s_(t_s),
-      run_(vehicle_->make_run_state(std::move(parameters))) {}
+      run_(vehicle_->make_run_state(std::move(parameters), std::move(perturbations))) {}
 
 std::size_t FlightModel::num_columns() const {
   return runner::nasa_columns().size();

@@ -18,9 +18,12 @@ namespace gnomon::linearize {
 
 class FlightModel {
  public:
-  // Turbulence is left out: the model flies the mean wind.
+  // Turbulence is left out: the model flies the mean wind. The perturbations are the
+  // scenario's DAVE-ML settings (Scenario::dml_perturbations), so that `--set MODEL:ID=VALUE`
+  // linearises the vehicle it flies.
   FlightModel(const eom::Environment& env, std::shared_ptr<const models::Vehicle> vehicle,
-              double t_s, std::vector<double> parameters);
+              double t_s, std::vector<double> parameters,
+              std::vector<std::shared_ptr<const dml::Perturbation>> perturbations);
 
   std::size_t num_states() const { return kFlightStates + vehicle_->num_vehicle_states(); }
   std::size_t num_inputs() const { return vehicle_->linear_inputs().size(); }

@@ -7,6 +7,7 @@ add_library(gnomon_montecarlo STATIC
   batch.cpp
   case_batch.cpp
   dispersion.cpp
+  dml_dispersion.cpp
   journal.cpp
   random.cpp
   report.cpp

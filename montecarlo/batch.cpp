@@ -30,6 +30,12 @@ BatchLayout make_layout(const simulator::Scenario& nominal, const DispersionSpec
   return layout;
 }
 
+bool BatchSettings::keeps_trajectory(std::uint64_t run) const {
+  return keep_trajectories &&
+         (trajectory_runs.empty() ||
+          std::binary_search(trajectory_runs.begin(), trajectory_runs.end(), run));
+}
+
 RunRecord run_one(const DispersionSpec& spec, const BatchLayout& layout,
                   const ScenarioFactory& factory, const BatchSettings& settings, std::uint64_t k) {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -43,10 +49,16 @@ RunRecord run_one(const DispersionSpec& spec, const BatchLayout& layout,
   const std::size_t width = layout.output_names.size();
   std::vector<double> last(width, kNaN);
   bool built = false;
+  const bool keep = settings.keeps_trajectory(k);
   try {
-    const simulator::Scenario sc =
+    simulator::Scenario sc =
         factory(k == 0 ? std::vector<runner::Override>{} : as_overrides(spec, r.inputs));
     built = true;
+    // A run whose rows are not kept needs only its last one. The rows a run writes do not
+    // change its integration (tests/runner/output_grid_test.cpp), so rows at 0 and the end
+    // give the same final row at a tenth of the output cost. Not with a [stop]: the run ends
+    // between rows there, and its last row is the last one of the case's own grid.
+    if (!keep && sc.stops.empty()) sc.output_interval_s = sc.end_time_s;
     if (simulator::num_output_columns(*sc.vehicle) != width) {
       throw std::runtime_error("the dispersed scenario has other output columns than the nominal");
     }
@@ -55,8 +67,7 @@ RunRecord run_one(const DispersionSpec& spec, const BatchLayout& layout,
       for (std::size_t i = 0; i < width; ++i) {
         last[i] = row[i] * runner::to_output_units(i, runner::UnitSystem::nasa);
       }
-      if (settings.keep_trajectories)
-        r.trajectory.insert(r.trajectory.end(), last.begin(), last.end());
+      if (keep) r.trajectory.insert(r.trajectory.end(), last.begin(), last.end());
     });
     r.status = "ok";
     r.outputs = last;

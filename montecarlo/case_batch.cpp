@@ -23,6 +23,12 @@ DispersionSpec load_case_dispersions(const std::string& case_path,
     spec = parse_dispersions(text.str(), case_path, true);
   }
   resolve_nominals(spec, case_path, overrides);
+  if (has_dml(spec)) {
+    // The DAVE-ML parameters are the nominal vehicle's: load it once to check and expand them.
+    const simulator::Scenario nominal =
+        runner::build_scenario(runner::parse_case(case_path, overrides));
+    resolve_dml(spec, *nominal.vehicle);
+  }
   return spec;
 }
 

@@ -210,7 +210,8 @@ StateAt state_at(const Scenario& sc, double t_s) {
   if (t_s == 0.0) return at;
   Scenario to_t = sc;
   to_t.end_time_s = t_s;
-  models::VehicleRunState state = sc.vehicle->make_run_state(sc.vehicle_parameters);
+  models::VehicleRunState state =
+      sc.vehicle->make_run_state(sc.vehicle_parameters, sc.dml_perturbations);
   const events::RunResult r =
       run_states(to_t, 0.0, at.y, state,
                  [](double, std::span<const double>, const models::VehicleRunState&) {});
@@ -226,7 +227,8 @@ StateAt state_at(const Scenario& sc, double t_s) {
 RunSummary run(const Scenario& sc, const RowSink& sink) {
   const auto start = std::chrono::steady_clock::now();
   const models::Vehicle& vehicle = *sc.vehicle;
-  models::VehicleRunState state = vehicle.make_run_state(sc.vehicle_parameters);
+  models::VehicleRunState state =
+      vehicle.make_run_state(sc.vehicle_parameters, sc.dml_perturbations);
   const std::vector<double> y0 = initial_state(sc);
   std::vector<double> row(num_output_columns(vehicle)), ydot;
   RunSummary summary;

@@ -87,7 +87,7 @@ Request read_request(const po::variables_map& vm) {
 std::string make_output(const Request& q) {
   const linearize::OperatingPoint point = linearize::operating_point(q.scenario, q.at_s);
   const linearize::FlightModel model(q.scenario.environment, q.scenario.vehicle, point.t_s,
-                                     point.parameters);
+                                     point.parameters, q.scenario.dml_perturbations);
   if (!q.response.empty()) {
     linearize::Selection all;
     const linearize::LinearModel full = linearize::linearize(model, point, all);

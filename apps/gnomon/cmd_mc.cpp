@@ -109,16 +109,17 @@ std::optional<std::string> read_batch_options(const po::variables_map& vm, Batch
   if (runs_arg < 1 || runs_arg > 100000000) return "--runs must be between 1 and 1e8";
   o.runs = static_cast<std::uint64_t>(runs_arg);
   o.traj = vm["trajectories"].as<std::string>();
-  if (o.traj != "none" && o.traj != "all") {
-    return "--trajectories: \"" + o.traj + "\" is not none or all";
-  }
   o.threads = std::max(1u, std::thread::hardware_concurrency());
   if (vm.count("threads")) {
     o.threads = vm["threads"].as<unsigned>();
     if (o.threads < 1 || o.threads > 1024) return "--threads must be between 1 and 1024";
   }
   o.settings.seed = vm["seed"].as<unsigned long long>();
-  o.settings.keep_trajectories = o.traj == "all";
+  try {
+    read_trajectory_runs(o.traj, o.runs, o.settings);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
   return std::nullopt;
 }
 
@@ -128,10 +129,11 @@ struct BatchInput {
   montecarlo::DispersionSpec spec;
   simulator::Scenario nominal;
   montecarlo::ScenarioFactory factory;
+  std::vector<std::pair<views::ExportFormat, std::string>> exports;  // --export FORMAT DIR
 };
 
 // Throws std::exception with the one-line error.
-BatchInput load_batch_input(const po::variables_map& vm) {
+BatchInput load_batch_input(const po::variables_map& vm, bool keeps_trajectories) {
   BatchInput in;
   in.case_path = runner::resolve_case_path(vm["case"].as<std::string>());
   in.spec = load_batch_dispersions(vm, in.case_path);
@@ -144,6 +146,7 @@ BatchInput load_batch_input(const po::variables_map& vm) {
   in.nominal = in.factory({});
   // Every dispersed key must be one the case reader knows: read it once at its nominal value.
   in.factory(montecarlo::as_overrides(in.spec, montecarlo::sample(in.spec, 0, 0)));
+  in.exports = read_mc_exports(vm, in.nominal, keeps_trajectories);
   return in;
 }
 
@@ -222,24 +225,31 @@ struct BatchPaths {
   std::string out, csv, journal;
 };
 
-// The HDF5 file, the CSV and (with --report) the report, from the journal's records. Returns
-// the number of failed runs; throws std::exception.
-std::size_t write_results(const po::variables_map& vm, const montecarlo::BatchLayout& layout,
-                          const BatchPaths& paths, std::uint64_t runs,
-                          const std::vector<std::pair<std::string, std::string>>& attributes,
-                          bool keep_trajectories, const std::string& case_id,
-                          const std::vector<std::string>& report_outputs) {
+// What write_results wrote: the failed runs, and the run exports (--export).
+struct ResultCounts {
+  std::size_t failed = 0, exported = 0;
+};
+
+// The HDF5 file, the CSV, the kept runs' exports and (with --report) the report, from the
+// journal's records; throws std::exception.
+ResultCounts write_results(const po::variables_map& vm, const BatchInput& input,
+                           const montecarlo::BatchLayout& layout, const BatchPaths& paths,
+                           std::uint64_t runs,
+                           const std::vector<std::pair<std::string, std::string>>& attributes,
+                           bool keep_trajectories, const std::vector<std::string>& report_outputs) {
   const std::vector<montecarlo::RunRecord> rows = journal_rows(paths.journal, runs);
-  std::size_t failed = 0;
-  for (const auto& r : rows) failed += montecarlo::ok(r) ? 0 : 1;
+  ResultCounts counts;
+  for (const auto& r : rows) counts.failed += montecarlo::ok(r) ? 0 : 1;
   montecarlo::write_hdf5(paths.out, layout, rows, attributes, keep_trajectories);
   montecarlo::write_summary_csv(paths.csv, layout, rows);
+  counts.exported = write_mc_exports(input.exports, input.nominal, layout, rows);
   if (vm.count("report")) {
-    const std::string note = montecarlo::write_report(
-        vm["report"].as<std::string>(), case_id + ": Monte Carlo", layout, rows, report_outputs);
+    const std::string note =
+        montecarlo::write_report(vm["report"].as<std::string>(), input.nominal.id + ": Monte Carlo",
+                                 layout, rows, report_outputs);
     if (!note.empty()) std::cerr << "gnomon mc: --report: " << note << "\n";
   }
-  return failed;
+  return counts;
 }
 
 // The runs of `todo` on this process's threads (and, under MPI, the other ranks), each
@@ -307,7 +317,9 @@ int cmd_mc(const std::vector<std::string>& args) {
       "dispersion file (default: the case's [dispersion] and [correlation])")(
       "out", po::value<std::string>(), "HDF5 file (default out/CASE_mc.h5)")(
       "trajectories", po::value<std::string>()->default_value("none"),
-      "none | all: also keep every run's rows")(
+      "none | all | K,K,...: also keep the rows of every run, or of these runs")(
+      "export", po::value<std::vector<std::string>>()->multitoken()->composing(),
+      "FORMAT DIR: also write each kept run as DIR/CASE_run_K.kml or .acmi (repeatable)")(
       "resume", "continue the batch from its journal, computing only the missing runs")(
       "report", po::value<std::string>(),
       "DIR: an HTML page with percentiles, histograms, the footprint and (with --trajectories "
@@ -342,7 +354,7 @@ int cmd_mc(const std::vector<std::string>& args) {
 
   BatchInput input;
   try {
-    input = load_batch_input(vm);
+    input = load_batch_input(vm, settings.keep_trajectories);
   } catch (const std::exception& e) {
     return bad(e.what());
   }
@@ -399,7 +411,7 @@ int cmd_mc(const std::vector<std::string>& args) {
   journal.reset();
 
   // The result files are built from the journal alone, so a resumed batch gives the same.
-  std::size_t failed = 0;
+  ResultCounts counts;
   try {
     const std::vector<std::pair<std::string, std::string>> attributes{
         {"case_id", nominal.id},
@@ -412,12 +424,13 @@ int cmd_mc(const std::vector<std::string>& args) {
         {"solver_settings", solver},
         {"seed", std::to_string(settings.seed)},
         {"trajectories", traj}};
-    failed = write_results(vm, layout, {out, csv_path, journal_path}, runs, attributes,
-                           settings.keep_trajectories, nominal.id, report_outputs);
+    counts = write_results(vm, input, layout, {out, csv_path, journal_path}, runs, attributes,
+                           settings.keep_trajectories, report_outputs);
   } catch (const std::exception& e) {
     std::cerr << "gnomon mc: " << e.what() << "\n";
     return mpi.broadcast(1);
   }
+  const std::size_t failed = counts.failed;
   if (!vm.count("quiet")) {
     std::printf(
         "%s: %llu runs (%zu computed, %zu from the journal), %zu failed; %.3f s, %.0f runs/s on %u "
@@ -426,6 +439,7 @@ int cmd_mc(const std::vector<std::string>& args) {
         wall, wall > 0 ? static_cast<double>(todo.size()) / wall : 0.0, threads);
     if (mpi.active()) std::printf(" and %d more MPI ranks", mpi.size() - 1);
     std::printf("\n  wrote %s and %s\n", out.c_str(), csv_path.c_str());
+    if (counts.exported) std::printf("  wrote %zu run exports\n", counts.exported);
   }
   return mpi.broadcast(failed ? 1 : 0);
 }

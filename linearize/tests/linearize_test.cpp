@@ -16,7 +16,8 @@ namespace {
 struct Case11 {
   simulator::Scenario scenario = runner::load_case("atmos_11");
   OperatingPoint point = operating_point(scenario, 0.0);
-  FlightModel model{scenario.environment, scenario.vehicle, point.t_s, point.parameters};
+  FlightModel model{scenario.environment, scenario.vehicle, point.t_s, point.parameters,
+                    scenario.dml_perturbations};
 };
 
 const Case11& case11() {

@@ -56,7 +56,8 @@ void register_linearize(py::module_& m) {
         {
           py::gil_scoped_release release;
           const linearize::OperatingPoint point = linearize::operating_point(s, at);
-          const linearize::FlightModel model(s.environment, s.vehicle, point.t_s, point.parameters);
+          const linearize::FlightModel model(s.environment, s.vehicle, point.t_s, point.parameters,
+                                             s.dml_perturbations);
           lm = linearize::linearize(model, point, sel);
           a = linearize::analyse_modes(lm, !s.vehicle->linear_inputs().empty());
         }
