@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 #include "montecarlo/random.hpp"
 #include "montecarlo/run_pool.hpp"
@@ -97,6 +98,10 @@ RunRecord run_one(const DispersionSpec& spec, const BatchLayout& layout,
   return r;
 }
 
+namespace {
+constexpr std::chrono::milliseconds kGroupCommitWindow{20};
+}  // namespace
+
 void run_batch(const DispersionSpec& spec, const BatchLayout& layout,
                const ScenarioFactory& factory, const BatchSettings& settings,
                const std::vector<std::uint64_t>& todo, unsigned threads,
@@ -107,6 +112,14 @@ void run_batch(const DispersionSpec& spec, const BatchLayout& layout,
   while (consumed < todo.size()) {
     std::vector<RunRecord> batch = pool.wait();
     if (batch.empty()) break;  // a thread failed: finish() rethrows its error
+    if (consumed + batch.size() < todo.size()) {
+      // Group commit: the records finished in the next few milliseconds join this batch, so the
+      // journal is synced tens of times a second rather than after every run (each fdatasync
+      // costs kernel time on the cores the runs need: 7 % of a 2-thread batch's wall time on
+      // this machine). A kill loses at most the runs of one window, which --resume computes.
+      std::this_thread::sleep_for(kGroupCommitWindow);
+      for (RunRecord& r : pool.collect(std::chrono::microseconds(0))) batch.push_back(std::move(r));
+    }
     consumed += batch.size();
     try {
       consume(std::move(batch));

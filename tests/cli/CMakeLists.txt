@@ -29,7 +29,8 @@ add_test(NAME docs.outputs
                  ${PROJECT_SOURCE_DIR}/docs/validation.md ${PROJECT_SOURCE_DIR}/docs/harness.md
                  ${PROJECT_SOURCE_DIR}/docs/planets.md ${PROJECT_SOURCE_DIR}/docs/views.md
                  ${PROJECT_SOURCE_DIR}/models/trim/README.md
-                 ${PROJECT_SOURCE_DIR}/solvers/README.md ${PROJECT_SOURCE_DIR}/validation/README.md)
+                 ${PROJECT_SOURCE_DIR}/solvers/README.md ${PROJECT_SOURCE_DIR}/validation/README.md
+                 ${PROJECT_SOURCE_DIR}/docs/montecarlo.md)
 # The timings quoted in README.md and docs/ come from the benchmark commands beside them: this
 # runs each command and compares its output with every number masked, so a quote cannot outlive
 # its command or the shape of what it prints. The figures themselves are never asserted; the
@@ -54,3 +55,10 @@ add_test(NAME readme.linearize_modes
          COMMAND ${CMAKE_COMMAND} -E env GNOMON=$<TARGET_FILE:gnomon> ROOT=${GNOMON_SOURCE_DIR}
                  bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_linearize_modes.sh)
 set_tests_properties(readme.linearize_modes PROPERTIES TIMEOUT 120)
+# The Monte Carlo throughput quoted in docs/montecarlo.md (scripts/mc_bench.sh 10000 2 3, about
+# three minutes): its command still runs and prints the same shape. Slow, so CI leaves it out.
+add_test(NAME docs.timings_mc
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/readme_outputs.py
+                 --build ${PROJECT_BINARY_DIR} --kind timing --check
+                 ${PROJECT_SOURCE_DIR}/docs/montecarlo.md)
+set_tests_properties(docs.timings_mc PROPERTIES LABELS slow TIMEOUT 900)
