@@ -8,7 +8,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <system_error>
 #include <vector>
+
+#include <unistd.h>
 
 #include "models/dml/model.hpp"
 
@@ -60,16 +63,30 @@ void F16AeroAD(benchmark::State& state) {
 }
 BENCHMARK(F16AeroAD);
 
-// Generated once per run into the temp folder.
-const std::string& large_model_path() {
-  static const std::string path = [] {
-    const std::string p =
-        (std::filesystem::temp_directory_path() / "gnomon_dml_bench_large.dml").string();
-    const std::string command = std::string("/usr/bin/python3 ") + GNOMON_DML_GENERATOR + " " + p;
+// Generated once per run into the temp folder, under a name of this process's own (two benches
+// running at once, a docs check beside a developer's run, must not read each other's half
+// file), and removed at exit.
+struct GeneratedModel {
+  std::string path;
+  GeneratedModel()
+      : path((std::filesystem::temp_directory_path() /
+              ("gnomon_dml_bench_large_" + std::to_string(::getpid()) + ".dml"))
+                 .string()) {
+    const std::string command =
+        std::string("/usr/bin/python3 ") + GNOMON_DML_GENERATOR + " " + path;
     if (std::system(command.c_str()) != 0) std::fprintf(stderr, "%s failed\n", command.c_str());
-    return p;
-  }();
-  return path;
+  }
+  ~GeneratedModel() {
+    std::error_code ignored;
+    std::filesystem::remove(path, ignored);
+  }
+  GeneratedModel(const GeneratedModel&) = delete;
+  GeneratedModel& operator=(const GeneratedModel&) = delete;
+};
+
+const std::string& large_model_path() {
+  static const GeneratedModel model;
+  return model.path;
 }
 
 void LargeLoadCompileCheck(benchmark::State& state) {
