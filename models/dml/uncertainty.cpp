@@ -5,27 +5,61 @@
 
 namespace gnomon::dml::detail {
 
-UncertaintySpec read_uncertainty(
-    const xmlNode* node, const Reporter& report,
-    const std::function<double(const std::string&, const xmlNode*)>& constant) {
-  UncertaintySpec u;
-  u.line = line_of(node);
+namespace {
+
+using Constant = std::function<double(const std::string&, const xmlNode*)>;
+
+UncertainParameter::Effect read_effect(const xmlNode* node, const Reporter& report) {
   using E = UncertainParameter::Effect;
   const std::string effect = trimmed(attribute(node, "effect").value_or("additive"));
-  if (effect == "additive") {
-    u.effect = E::kAdditive;
-  } else if (effect == "multiplicative") {
-    u.effect = E::kMultiplicative;
-  } else if (effect == "percentage") {
-    u.effect = E::kPercentage;
-  } else if (effect == "absolute") {
-    u.effect = E::kAbsolute;
+  if (effect == "additive") return E::kAdditive;
+  if (effect == "multiplicative") return E::kMultiplicative;
+  if (effect == "percentage") return E::kPercentage;
+  if (effect == "absolute") return E::kAbsolute;
+  report.fail(node,
+              "uncertainty effect must be additive, multiplicative, percentage or "
+              "absolute, not '" +
+                  effect + "'");
+}
+
+void read_bounds(const xmlNode* c, const Reporter& report, const Constant& constant,
+                 UncertaintySpec& u) {
+  if (u.bounds.size() == 2) report.fail(c, "at most two <bounds> (lower, upper)");
+  u.bound_lines.push_back(line_of(c));
+  if (const xmlNode* table = find_child(c, "dataTable")) {
+    u.bounds.push_back(report.number_list(table));
+  } else if (const xmlNode* ref = find_child(c, "variableRef")) {
+    u.bounds.push_back({constant(report.required_attribute(ref, "varID"), ref)});
   } else {
-    report.fail(node,
-                "uncertainty effect must be additive, multiplicative, percentage or "
-                "absolute, not '" +
-                    effect + "'");
+    u.bounds.push_back({report.number(trimmed(own_text(c)), line_of(c), "<bounds>")});
   }
+}
+
+void read_link(const xmlNode* c, std::string_view name, const Reporter& report,
+               UncertaintySpec& u) {
+  if (u.pdf != UncertainParameter::Pdf::kNormal) {
+    report.fail(c, "<" + std::string(name) + "> is only allowed in a <normalPDF>");
+  }
+  UncertaintySpec::Link link;
+  link.id = report.required_attribute(c, "varID");
+  link.line = line_of(c);
+  if (name == "correlation") {
+    const auto coef = report.optional_number_attribute(c, "corrCoef");
+    if (!coef) report.fail(c, "<correlation> needs corrCoef");
+    if (!(std::abs(*coef) <= 1.0)) report.fail(c, "corrCoef must be within [-1, 1]");
+    link.coefficient = *coef;
+    link.has_coefficient = true;
+  }
+  u.links.push_back(link);
+}
+
+}  // namespace
+
+UncertaintySpec read_uncertainty(const xmlNode* node, const Reporter& report,
+                                 const Constant& constant) {
+  UncertaintySpec u;
+  u.line = line_of(node);
+  u.effect = read_effect(node, report);
   const xmlNode* pdf = first_element(node);
   if (!pdf || (!is(pdf, "normalPDF") && !is(pdf, "uniformPDF"))) {
     report.fail(node, "<uncertainty> needs a <normalPDF> or a <uniformPDF>");
@@ -41,30 +75,9 @@ UncertaintySpec read_uncertainty(
   for (const xmlNode* c = first_element(pdf); c; c = next_element(c)) {
     const std::string_view name = local_name(c);
     if (name == "bounds") {
-      if (u.bounds.size() == 2) report.fail(c, "at most two <bounds> (lower, upper)");
-      u.bound_lines.push_back(line_of(c));
-      if (const xmlNode* table = find_child(c, "dataTable")) {
-        u.bounds.push_back(report.number_list(table));
-      } else if (const xmlNode* ref = find_child(c, "variableRef")) {
-        u.bounds.push_back({constant(report.required_attribute(ref, "varID"), ref)});
-      } else {
-        u.bounds.push_back({report.number(trimmed(own_text(c)), line_of(c), "<bounds>")});
-      }
+      read_bounds(c, report, constant, u);
     } else if (name == "correlatesWith" || name == "correlation") {
-      if (u.pdf != UncertainParameter::Pdf::kNormal) {
-        report.fail(c, "<" + std::string(name) + "> is only allowed in a <normalPDF>");
-      }
-      UncertaintySpec::Link link;
-      link.id = report.required_attribute(c, "varID");
-      link.line = line_of(c);
-      if (name == "correlation") {
-        const auto coef = report.optional_number_attribute(c, "corrCoef");
-        if (!coef) report.fail(c, "<correlation> needs corrCoef");
-        if (!(std::abs(*coef) <= 1.0)) report.fail(c, "corrCoef must be within [-1, 1]");
-        link.coefficient = *coef;
-        link.has_coefficient = true;
-      }
-      u.links.push_back(link);
+      read_link(c, name, report, u);
     } else {
       report.fail(c, "unsupported element <" + std::string(name) + "> in <" +
                          std::string(local_name(pdf)) + ">");
