@@ -286,6 +286,39 @@ class ConstantParser {
   std::size_t i_ = 0;
 };
 
+bool is_list_separator(char ch) {
+  return ch == ',' || ch == ' ' || ch == '\t' || ch == '\r' || ch == '\n';
+}
+
+int newlines_in(const xmlChar* text) {
+  int n = 0;
+  if (text) {
+    for (const xmlChar* p = text; *p; ++p) n += (*p == '\n');
+  }
+  return n;
+}
+
+// Appends the numbers of one text chunk of a list, `line` following its newlines.
+void append_numbers(const Reporter& report, std::string_view text, const std::string& where,
+                    int& line, std::vector<double>& out) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const char ch = text[i];
+    if (is_list_separator(ch)) {
+      line += (ch == '\n');
+      ++i;
+      continue;
+    }
+    std::size_t j = i;
+    while (j < text.size() && !is_list_separator(text[j])) ++j;
+    if (out.size() == kMaxTablePoints) {
+      report.fail(line, "more than " + std::to_string(kMaxTablePoints) + " values in " + where);
+    }
+    out.push_back(report.number(text.substr(i, j - i), line, where));
+    i = j;
+  }
+}
+
 }  // namespace
 
 double Reporter::constant_expression(std::string_view text, int line,
@@ -305,41 +338,16 @@ std::vector<double> Reporter::number_list(const xmlNode* node) const {
   where += '>';
   int line = line_of(node);
   for (const xmlNode* c = node->children; c; c = c->next) {
-    if (c->type == XML_COMMENT_NODE || c->type == XML_ELEMENT_NODE) {
-      // Text after a child restarts at that child's line plus its own newlines.
-      if (c->type == XML_ELEMENT_NODE) {
-        fail(c, "unexpected element <" + std::string(local_name(c)) + "> inside " + where);
-      }
-      if (c->content) {
-        for (const xmlChar* p = c->content; *p; ++p) line += (*p == '\n');
-      }
+    if (c->type == XML_ELEMENT_NODE) {
+      fail(c, "unexpected element <" + std::string(local_name(c)) + "> inside " + where);
+    }
+    if (c->type == XML_COMMENT_NODE) {
+      // Text after a comment restarts at the comment's line plus its own newlines.
+      line += newlines_in(c->content);
       continue;
     }
     if ((c->type != XML_TEXT_NODE && c->type != XML_CDATA_SECTION_NODE) || !c->content) continue;
-    const std::string_view text(reinterpret_cast<const char*>(c->content));
-    std::size_t i = 0;
-    while (i < text.size()) {
-      const char ch = text[i];
-      if (ch == '\n') {
-        ++line;
-        ++i;
-        continue;
-      }
-      if (ch == ',' || ch == ' ' || ch == '\t' || ch == '\r') {
-        ++i;
-        continue;
-      }
-      std::size_t j = i;
-      while (j < text.size() && text[j] != ',' && text[j] != ' ' && text[j] != '\t' &&
-             text[j] != '\r' && text[j] != '\n') {
-        ++j;
-      }
-      if (out.size() == kMaxTablePoints) {
-        fail(line, "more than " + std::to_string(kMaxTablePoints) + " values in " + where);
-      }
-      out.push_back(number(text.substr(i, j - i), line, where));
-      i = j;
-    }
+    append_numbers(*this, reinterpret_cast<const char*>(c->content), where, line, out);
   }
   return out;
 }
