@@ -122,25 +122,28 @@ class Compiler {
           {OpCode::kConst, 0, report_.number(trimmed(own_text(node)), line_of(node), "<cn>")});
     }
     if (kind == "e-notation" || kind == "rational") {
-      // Two text parts around <sep/>: mantissa and exponent, or numerator and denominator.
-      std::string parts[2];
-      int part = 0;
-      for (const xmlNode* c = node->children; c; c = c->next) {
-        if (c->type == XML_ELEMENT_NODE) {
-          if (!is(c, "sep") || part == 1)
-            report_.fail(c, "<cn type=\"" + kind + "\"> needs one <sep/>");
-          part = 1;
-        } else if (c->type == XML_TEXT_NODE && c->content) {
-          parts[part] += reinterpret_cast<const char*>(c->content);
-        }
-      }
-      if (part != 1) report_.fail(node, "<cn type=\"" + kind + "\"> needs one <sep/>");
-      const double a = report_.number(trimmed(parts[0]), line_of(node), "<cn>");
-      const double b = report_.number(trimmed(parts[1]), line_of(node), "<cn>");
-      const double value = kind == "rational" ? a / b : a * std::pow(10.0, b);
-      return push({OpCode::kConst, 0, value});
+      return push({OpCode::kConst, 0, separated_number(node, kind)});
     }
     report_.fail(node, "unsupported <cn> type '" + kind + "'");
+  }
+
+  // Two text parts around <sep/>: mantissa and exponent, or numerator and denominator.
+  double separated_number(const xmlNode* node, const std::string& kind) const {
+    std::string parts[2];
+    int part = 0;
+    for (const xmlNode* c = node->children; c; c = c->next) {
+      if (c->type == XML_ELEMENT_NODE) {
+        if (!is(c, "sep") || part == 1)
+          report_.fail(c, "<cn type=\"" + kind + "\"> needs one <sep/>");
+        part = 1;
+      } else if (c->type == XML_TEXT_NODE && c->content) {
+        parts[part] += reinterpret_cast<const char*>(c->content);
+      }
+    }
+    if (part != 1) report_.fail(node, "<cn type=\"" + kind + "\"> needs one <sep/>");
+    const double a = report_.number(trimmed(parts[0]), line_of(node), "<cn>");
+    const double b = report_.number(trimmed(parts[1]), line_of(node), "<cn>");
+    return kind == "rational" ? a / b : a * std::pow(10.0, b);
   }
 
   void piecewise(const xmlNode* node) {
@@ -177,29 +180,34 @@ class Compiler {
     depth_ = base + 1;
   }
 
-  void apply(const xmlNode* node) {
-    const xmlNode* head = first_element(node);
-    if (!head) report_.fail(node, "empty <apply>");
+  // The children of an <apply> after its head: operands, and the qualifiers <degree> and
+  // <logbase>, each at most once.
+  struct ApplyArgs {
     std::vector<const xmlNode*> args;
     const xmlNode* logbase = nullptr;
     const xmlNode* degree = nullptr;
+  };
+
+  ApplyArgs apply_args(const xmlNode* head) const {
+    ApplyArgs out;
     for (const xmlNode* c = next_element(head); c; c = next_element(c)) {
       if (is(c, "degree")) {
-        if (degree) report_.fail(c, "more than one <degree>");
-        degree = c;
+        if (out.degree) report_.fail(c, "more than one <degree>");
+        out.degree = c;
       } else if (is(c, "logbase")) {
-        if (logbase) report_.fail(c, "more than one <logbase>");
-        logbase = c;
+        if (out.logbase) report_.fail(c, "more than one <logbase>");
+        out.logbase = c;
       } else {
-        args.push_back(c);
+        out.args.push_back(c);
       }
     }
-    const std::string_view name = local_name(head);
-    if (name == "piecewise") {
-      if (!args.empty()) report_.fail(args.front(), "<piecewise> takes no arguments");
-      return piecewise(head);
-    }
-    if (name == "csymbol") return csymbol(head, args);
+    return out;
+  }
+
+  // The operator `head` names, checked against the n operands of `node`; a one-operand
+  // <minus> is negation.
+  Operator checked_operator(const xmlNode* node, const xmlNode* head, std::string_view name,
+                            std::size_t n) const {
     const auto found = operators().find(name);
     if (found == operators().end()) {
       report_.fail(head, "unsupported MathML element <" + std::string(name) + ">");
@@ -207,7 +215,6 @@ class Compiler {
     if (first_element(head))
       report_.fail(head, "operator <" + std::string(name) + "> must be empty");
     Operator op = found->second;
-    const std::size_t n = args.size();
     const auto arity_error = [&](const char* need) {
       report_.fail(node,
                    "<" + std::string(name) + "> takes " + need + ", got " + std::to_string(n));
@@ -227,20 +234,37 @@ class Compiler {
         if (n == 0) arity_error("at least one argument");
         break;
     }
+    return op;
+  }
+
+  // log_b(x) = ln(x) / ln(b), x already on the stack.
+  void log_to_base(const xmlNode* logbase) {
+    emit(OpCode::kLn, 1);
+    const auto base = child_elements(logbase);
+    if (base.size() != 1) report_.fail(logbase, "<logbase> needs exactly one value");
+    expression(base[0]);
+    emit(OpCode::kLn, 1);
+    emit(OpCode::kDiv, 2);
+  }
+
+  void apply(const xmlNode* node) {
+    const xmlNode* head = first_element(node);
+    if (!head) report_.fail(node, "empty <apply>");
+    const auto [args, logbase, degree] = apply_args(head);
+    const std::string_view name = local_name(head);
+    if (name == "piecewise") {
+      if (!args.empty()) report_.fail(args.front(), "<piecewise> takes no arguments");
+      return piecewise(head);
+    }
+    if (name == "csymbol") return csymbol(head, args);
+    const std::size_t n = args.size();
+    const Operator op = checked_operator(node, head, name, n);
     if (logbase && op.code != OpCode::kLog10) report_.fail(logbase, "<logbase> outside <log>");
     if (degree && op.code != OpCode::kRoot) report_.fail(degree, "<degree> outside <root>");
     if (op.code == OpCode::kRoot) return root(node, args[0], degree);
     for (const xmlNode* a : args) expression(a);
     if (op.arity == Arity::kNary && n == 1) return;  // (plus x) is x
-    if (logbase) {
-      // log_b(x) = ln(x) / ln(b)
-      emit(OpCode::kLn, 1);
-      const auto base = child_elements(logbase);
-      if (base.size() != 1) report_.fail(logbase, "<logbase> needs exactly one value");
-      expression(base[0]);
-      emit(OpCode::kLn, 1);
-      return emit(OpCode::kDiv, 2);
-    }
+    if (logbase) return log_to_base(logbase);
     emit(op.code, static_cast<std::uint32_t>(n));
   }
 
