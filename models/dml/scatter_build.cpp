@@ -87,11 +87,14 @@ SimplexList intervals(std::size_t count, const std::vector<double>& points) {
   return out;
 }
 
-}  // namespace
+Eigen::Map<const Eigen::VectorXd> point_at(const std::vector<double>& points, std::uint32_t dim,
+                                           std::uint32_t i) {
+  return Eigen::Map<const Eigen::VectorXd>(points.data() + std::size_t{i} * dim, dim);
+}
 
-std::uint32_t build_scatter(Program& p, const Reporter& report, int line, const std::string& id,
-                            std::uint32_t dim, const std::vector<double>& points) {
-  const std::string what = "ungridded table '" + id + "'";
+// The number of points; fails unless there are enough of them in a supported dimension.
+std::size_t checked_count(const Reporter& report, int line, const std::string& what,
+                          std::uint32_t dim, const std::vector<double>& points) {
   if (dim == 0) report.fail(line, what + " has no independent variable");
   if (dim > kMaxScatterDims) {
     report.fail(line, what + " has " + std::to_string(dim) + " dimensions; at most " +
@@ -103,39 +106,32 @@ std::uint32_t build_scatter(Program& p, const Reporter& report, int line, const 
                           std::to_string(dim) + "-dimensional table needs at least " +
                           std::to_string(dim + 1));
   }
-  {
-    std::vector<std::uint32_t> order(count);
-    std::iota(order.begin(), order.end(), 0u);
-    // In size_t: a point index times dim can pass 2^32 in a large table.
-    const auto point = [&](std::size_t k) { return &points[k * dim]; };
-    const auto less = [&](std::uint32_t a, std::uint32_t b) {
-      return std::lexicographical_compare(point(a), point(a) + dim, point(b), point(b) + dim);
-    };
-    std::sort(order.begin(), order.end(), less);
-    for (std::size_t i = 1; i < count; ++i) {
-      if (std::equal(point(order[i]), point(order[i]) + dim, point(order[i - 1]))) {
-        const auto a = std::min(order[i], order[i - 1]), b = std::max(order[i], order[i - 1]);
-        report.fail(line, what + " has duplicate points " + std::to_string(a + 1) + " and " +
-                              std::to_string(b + 1) + " at " + coords_text(points, dim, a));
-      }
+  return count;
+}
+
+void check_no_duplicates(const Reporter& report, int line, const std::string& what,
+                         std::uint32_t dim, std::size_t count, const std::vector<double>& points) {
+  std::vector<std::uint32_t> order(count);
+  std::iota(order.begin(), order.end(), 0u);
+  // In size_t: a point index times dim can pass 2^32 in a large table.
+  const auto point = [&](std::size_t k) { return &points[k * dim]; };
+  const auto less = [&](std::uint32_t a, std::uint32_t b) {
+    return std::lexicographical_compare(point(a), point(a) + dim, point(b), point(b) + dim);
+  };
+  std::sort(order.begin(), order.end(), less);
+  for (std::size_t i = 1; i < count; ++i) {
+    if (std::equal(point(order[i]), point(order[i]) + dim, point(order[i - 1]))) {
+      const auto a = std::min(order[i], order[i - 1]), b = std::max(order[i], order[i - 1]);
+      report.fail(line, what + " has duplicate points " + std::to_string(a + 1) + " and " +
+                            std::to_string(b + 1) + " at " + coords_text(points, dim, a));
     }
   }
-  std::string error;
-  const SimplexList raw = dim == 1 ? intervals(count, points) : delaunay(dim, count, points, error);
-  if (raw.empty()) {
-    report.fail(line, what + ": the points do not span " + std::to_string(dim) +
-                          " dimensions (Qhull: " + error + ")");
-  }
+}
 
-  Scatter sc;
-  sc.dim = dim;
-  sc.point_count = static_cast<std::uint32_t>(count);
-  sc.coord_begin = static_cast<std::uint32_t>(p.coords.size());
-  p.coords.insert(p.coords.end(), points.begin(), points.end());
-  sc.simplex_begin = static_cast<std::uint32_t>(p.simplices.size());
-  const auto point = [&](std::uint32_t i) {
-    return Eigen::Map<const Eigen::VectorXd>(points.data() + std::size_t{i} * dim, dim);
-  };
+// Appends to `p` every simplex of `raw` that is not flat, with its barycentric transform;
+// returns those kept.
+SimplexList keep_solid(Program& p, std::uint32_t dim, const std::vector<double>& points,
+                       const SimplexList& raw) {
   // Bounding-box scale, to tell a flat simplex (Qt may leave some) from a small one.
   double scale = 0.0;
   for (std::size_t i = 0; i < points.size(); ++i) scale = std::max(scale, std::abs(points[i]));
@@ -143,7 +139,9 @@ std::uint32_t build_scatter(Program& p, const Reporter& report, int line, const 
   SimplexList kept;
   for (const auto& s : raw) {
     Eigen::MatrixXd a(dim, dim);
-    for (std::uint32_t j = 0; j < dim; ++j) a.col(j) = point(s[j + 1]) - point(s[0]);
+    for (std::uint32_t j = 0; j < dim; ++j) {
+      a.col(j) = point_at(points, dim, s[j + 1]) - point_at(points, dim, s[0]);
+    }
     if (std::abs(a.determinant()) <= 1e-12 * std::pow(scale, dim)) continue;
     const Eigen::MatrixXd t = a.inverse();
     Simplex out;
@@ -156,10 +154,11 @@ std::uint32_t build_scatter(Program& p, const Reporter& report, int line, const 
     p.simplices.push_back(out);
     kept.push_back(s);
   }
-  if (kept.empty()) report.fail(line, what + ": every simplex is flat");
-  sc.simplex_count = static_cast<std::uint32_t>(kept.size());
+  return kept;
+}
 
-  // Neighbours across each face (the face opposite vertex k), and the hull's faces.
+// Neighbours across each face (the face opposite vertex k), and the hull's faces.
+void link_faces(Program& p, Scatter& sc, std::uint32_t dim, const SimplexList& kept) {
   std::map<std::vector<std::uint32_t>, std::vector<std::pair<std::uint32_t, std::uint32_t>>> faces;
   for (std::uint32_t i = 0; i < kept.size(); ++i) {
     for (std::uint32_t k = 0; k <= dim; ++k) {
@@ -189,20 +188,53 @@ std::uint32_t build_scatter(Program& p, const Reporter& report, int line, const 
     p.simplex_neighbours.insert(p.simplex_neighbours.end(), neighbours.begin() + first,
                                 neighbours.begin() + first + dim + 1);
   }
-  // The walk starts from the simplex nearest the centroid, so a typical walk is short.
+}
+
+// The walk starts from the simplex nearest the centroid, so a typical walk is short.
+std::uint32_t central_simplex(std::uint32_t dim, std::size_t count,
+                              const std::vector<double>& points, const SimplexList& kept) {
+  std::uint32_t start = 0;
   Eigen::VectorXd centroid = Eigen::VectorXd::Zero(dim);
-  for (std::uint32_t i = 0; i < count; ++i) centroid += point(i);
+  for (std::uint32_t i = 0; i < count; ++i) centroid += point_at(points, dim, i);
   centroid /= static_cast<double>(count);
   double best = INFINITY;
   for (std::uint32_t i = 0; i < kept.size(); ++i) {
     Eigen::VectorXd c = Eigen::VectorXd::Zero(dim);
-    for (const std::uint32_t v : kept[i]) c += point(v);
+    for (const std::uint32_t v : kept[i]) c += point_at(points, dim, v);
     const double d2 = (c / static_cast<double>(dim + 1) - centroid).squaredNorm();
     if (d2 < best) {
       best = d2;
-      sc.start = i;
+      start = i;
     }
   }
+  return start;
+}
+
+}  // namespace
+
+std::uint32_t build_scatter(Program& p, const Reporter& report, int line, const std::string& id,
+                            std::uint32_t dim, const std::vector<double>& points) {
+  const std::string what = "ungridded table '" + id + "'";
+  const std::size_t count = checked_count(report, line, what, dim, points);
+  check_no_duplicates(report, line, what, dim, count, points);
+  std::string error;
+  const SimplexList raw = dim == 1 ? intervals(count, points) : delaunay(dim, count, points, error);
+  if (raw.empty()) {
+    report.fail(line, what + ": the points do not span " + std::to_string(dim) +
+                          " dimensions (Qhull: " + error + ")");
+  }
+
+  Scatter sc;
+  sc.dim = dim;
+  sc.point_count = static_cast<std::uint32_t>(count);
+  sc.coord_begin = static_cast<std::uint32_t>(p.coords.size());
+  p.coords.insert(p.coords.end(), points.begin(), points.end());
+  sc.simplex_begin = static_cast<std::uint32_t>(p.simplices.size());
+  const SimplexList kept = keep_solid(p, dim, points, raw);
+  if (kept.empty()) report.fail(line, what + ": every simplex is flat");
+  sc.simplex_count = static_cast<std::uint32_t>(kept.size());
+  link_faces(p, sc, dim, kept);
+  sc.start = central_simplex(dim, count, points, kept);
   p.scatters.push_back(sc);
   return static_cast<std::uint32_t>(p.scatters.size() - 1);
 }
