@@ -121,63 +121,75 @@ bool project(const double* const* pts, std::uint32_t m, std::uint32_t d, const d
   return true;
 }
 
+// The nearest point found so far on the hull: the vertices of the face (or sub-face) it lies
+// on, its affine coordinates there and its squared distance.
+struct NearestPoint {
+  double dist2 = std::numeric_limits<double>::infinity();
+  std::uint32_t m = 0;
+  std::uint32_t vertices[kMaxD];
+  double beta[kMaxD];
+};
+
+// Tries every sub-face of hull face `face` (each non-empty subset of its vertices).
+void nearest_on_face(const double* coords, const std::uint32_t* face, std::uint32_t d,
+                     const double* x, NearestPoint& best) {
+  for (std::uint32_t mask = 1; mask < (1u << d); ++mask) {
+    const double* pts[kMaxD] = {};
+    std::uint32_t ids[kMaxD];
+    std::uint32_t m = 0;
+    for (std::uint32_t i = 0; i < d; ++i) {
+      if (mask & (1u << i)) {
+        ids[m] = face[i];
+        pts[m++] = coords + std::size_t{face[i]} * d;
+      }
+    }
+    double beta[kMaxD], dist2 = 0.0;
+    if (!project(pts, m, d, x, beta, dist2) || !(dist2 < best.dist2)) continue;
+    best.dist2 = dist2;
+    best.m = m;
+    std::copy(ids, ids + m, best.vertices);
+    std::copy(beta, beta + m, best.beta);
+  }
+}
+
+// Moving x moves the nearest point along the face only: the face's own linear gradient,
+// E (E^T E)^-1 dy, zero at a vertex.
+void face_gradient(const double* coords, std::uint32_t d, const double* y, const NearestPoint& best,
+                   double* gradient) {
+  std::fill(gradient, gradient + d, 0.0);
+  const std::uint32_t q = best.m - 1;
+  if (q == 0) return;
+  double e[kMaxD][kMaxD], g[kMaxD * kMaxD], z[kMaxD];
+  const double* p0 = coords + std::size_t{best.vertices[0]} * d;
+  for (std::uint32_t i = 0; i < q; ++i) {
+    const double* pi = coords + std::size_t{best.vertices[i + 1]} * d;
+    for (std::uint32_t k = 0; k < d; ++k) e[i][k] = pi[k] - p0[k];
+    z[i] = y[best.vertices[i + 1]] - y[best.vertices[0]];
+  }
+  for (std::uint32_t i = 0; i < q; ++i) {
+    for (std::uint32_t j = 0; j < q; ++j) {
+      double s = 0.0;
+      for (std::uint32_t k = 0; k < d; ++k) s += e[i][k] * e[j][k];
+      g[i * q + j] = s;
+    }
+  }
+  if (!solve(g, z, q)) return;
+  for (std::uint32_t k = 0; k < d; ++k) {
+    for (std::uint32_t i = 0; i < q; ++i) gradient[k] += e[i][k] * z[i];
+  }
+}
+
 double outside_value(const Program& p, const Scatter& sc, const double* y, const double* x,
                      double* gradient) {
   const std::uint32_t d = sc.dim;
   const double* coords = p.coords.data() + sc.coord_begin;
-  double best = std::numeric_limits<double>::infinity();
-  std::uint32_t best_vertices[kMaxD];
-  std::uint32_t best_m = 0;
-  double best_beta[kMaxD];
+  NearestPoint best;
   for (std::uint32_t f = 0; f < sc.face_count; ++f) {
-    const std::uint32_t* face = p.hull_faces.data() + sc.face_begin + std::size_t{f} * d;
-    for (std::uint32_t mask = 1; mask < (1u << d); ++mask) {
-      const double* pts[kMaxD] = {};
-      std::uint32_t ids[kMaxD];
-      std::uint32_t m = 0;
-      for (std::uint32_t i = 0; i < d; ++i) {
-        if (mask & (1u << i)) {
-          ids[m] = face[i];
-          pts[m++] = coords + std::size_t{face[i]} * d;
-        }
-      }
-      double beta[kMaxD], dist2 = 0.0;
-      if (!project(pts, m, d, x, beta, dist2) || !(dist2 < best)) continue;
-      best = dist2;
-      best_m = m;
-      std::copy(ids, ids + m, best_vertices);
-      std::copy(beta, beta + m, best_beta);
-    }
+    nearest_on_face(coords, p.hull_faces.data() + sc.face_begin + std::size_t{f} * d, d, x, best);
   }
   double value = 0.0;
-  for (std::uint32_t i = 0; i < best_m; ++i) value += best_beta[i] * y[best_vertices[i]];
-  if (gradient) {
-    // Moving x moves the nearest point along the face only: the face's own linear gradient,
-    // E (E^T E)^-1 dy, zero at a vertex.
-    std::fill(gradient, gradient + d, 0.0);
-    const std::uint32_t q = best_m - 1;
-    if (q > 0) {
-      double e[kMaxD][kMaxD], g[kMaxD * kMaxD], z[kMaxD];
-      const double* p0 = coords + std::size_t{best_vertices[0]} * d;
-      for (std::uint32_t i = 0; i < q; ++i) {
-        const double* pi = coords + std::size_t{best_vertices[i + 1]} * d;
-        for (std::uint32_t k = 0; k < d; ++k) e[i][k] = pi[k] - p0[k];
-        z[i] = y[best_vertices[i + 1]] - y[best_vertices[0]];
-      }
-      for (std::uint32_t i = 0; i < q; ++i) {
-        for (std::uint32_t j = 0; j < q; ++j) {
-          double s = 0.0;
-          for (std::uint32_t k = 0; k < d; ++k) s += e[i][k] * e[j][k];
-          g[i * q + j] = s;
-        }
-      }
-      if (solve(g, z, q)) {
-        for (std::uint32_t k = 0; k < d; ++k) {
-          for (std::uint32_t i = 0; i < q; ++i) gradient[k] += e[i][k] * z[i];
-        }
-      }
-    }
-  }
+  for (std::uint32_t i = 0; i < best.m; ++i) value += best.beta[i] * y[best.vertices[i]];
+  if (gradient) face_gradient(coords, d, y, best, gradient);
   return value;
 }
 
