@@ -194,84 +194,124 @@ class Loader {
   }
 
   void read_uncertainties() {
-    const auto constant = [&](const std::string& id, const xmlNode* where) {
-      const std::uint32_t v = variable(id, where, "uncertainty bounds");
-      if (sources_[v].kind != Source::kNone || m_.variables[v].declared_input) {
-        report_.fail(where, "uncertainty bounds from '" + id + "' need a constant variable");
-      }
-      return m_.variables[v].initial_value;
-    };
+    const std::function<double(const std::string&, const xmlNode*)> constant =
+        [&](const std::string& id, const xmlNode* where) { return bound_constant(id, where); };
     m_.var_parameter.assign(m_.variables.size(), kNone);
     std::vector<std::pair<UncertaintySpec, std::size_t>> specs;  // with entity index
     const std::string prefix = m_.model_name + ":";
     for (std::size_t i = 0; i < m_.variables.size(); ++i) {
       if (!uncertainty_nodes_[i]) continue;
       UncertaintySpec u = read_uncertainty(uncertainty_nodes_[i], report_, constant);
-      const std::size_t e = m_.correlation.members.size();
-      m_.correlation.members.push_back(prefix + m_.variables[i].var_id);
-      entity_index_[m_.variables[i].var_id] = e;
-      UncertainParameter p;
-      p.name = prefix + m_.variables[i].var_id;
-      p.target = m_.variables[i].var_id;
-      p.pdf = u.pdf;
-      p.effect = u.effect;
-      p.num_sigmas = u.num_sigmas;
-      p.nominal = m_.variables[i].initial_value;
-      p.group = e;
-      std::vector<double> b;
-      for (const auto& bound : u.bounds) {
-        if (bound.size() != 1) report_.fail(u.bound_lines[0], "a variable's bounds are one value");
-        b.push_back(bound[0]);
-      }
-      set_bounds(p, b, report_, u.bound_lines[0]);
-      m_.var_parameter[i] = static_cast<std::uint32_t>(m_.parameters.size());
-      add_parameter(std::move(p), static_cast<std::uint32_t>(i), kNone, u.line);
+      const std::size_t e = add_variable_uncertainty(i, u, prefix);
       specs.emplace_back(std::move(u), e);
     }
     for (const TableUncertainty& t : table_uncertainties_) {
       UncertaintySpec u = read_uncertainty(t.node, report_, constant);
-      const std::size_t e = m_.correlation.members.size();
-      m_.correlation.members.push_back(prefix + t.id);
-      if (entity_index_.count(t.id)) {
-        report_.fail(t.node, "table '" + t.id + "' has the same id as an uncertain variable");
-      }
-      entity_index_[t.id] = e;
-      std::size_t points = 1;
-      for (const std::size_t d : t.dims) points *= d;
-      for (std::size_t k = 0; k < u.bounds.size(); ++k) {
-        if (u.bounds[k].size() != 1 && u.bounds[k].size() != points) {
-          report_.fail(u.bound_lines[k],
-                       "bounds of table '" + t.id + "' have " + std::to_string(u.bounds[k].size()) +
-                           " values; give one, or one per point (" + std::to_string(points) + ")");
-        }
-      }
-      for (std::size_t flat = 0; flat < points; ++flat) {
-        UncertainParameter p;
-        std::size_t rest = flat;
-        p.point.assign(t.dims.size(), 0);
-        for (std::size_t k = t.dims.size(); k-- > 0;) {  // the last index varies fastest
-          p.point[k] = rest % t.dims[k];
-          rest /= t.dims[k];
-        }
-        p.name = prefix + t.id + "[";
-        for (std::size_t k = 0; k < p.point.size(); ++k) {
-          p.name += (k ? ";" : "") + std::to_string(p.point[k]);
-        }
-        p.name += "]";
-        p.target = t.id;
-        p.pdf = u.pdf;
-        p.effect = u.effect;
-        p.num_sigmas = u.num_sigmas;
-        p.nominal = m_.program.data[t.data_begin + flat];
-        p.group = e;
-        std::vector<double> b;
-        for (const auto& bound : u.bounds) b.push_back(bound.size() == 1 ? bound[0] : bound[flat]);
-        set_bounds(p, b, report_, u.bound_lines[0]);
-        add_parameter(std::move(p), kNone, static_cast<std::uint32_t>(t.data_begin + flat), u.line);
-      }
+      const std::size_t e = add_table_uncertainty(t, u, prefix);
       specs.emplace_back(std::move(u), e);
     }
     build_correlation(specs);
+  }
+
+  // The value of constant variable `id`, which a <variableRef> in <bounds> names.
+  double bound_constant(const std::string& id, const xmlNode* where) {
+    const std::uint32_t v = variable(id, where, "uncertainty bounds");
+    if (sources_[v].kind != Source::kNone || m_.variables[v].declared_input) {
+      report_.fail(where, "uncertainty bounds from '" + id + "' need a constant variable");
+    }
+    return m_.variables[v].initial_value;
+  }
+
+  // Variable i's one parameter; returns its entity index.
+  std::size_t add_variable_uncertainty(std::size_t i, const UncertaintySpec& u,
+                                       const std::string& prefix) {
+    const std::size_t e = m_.correlation.members.size();
+    m_.correlation.members.push_back(prefix + m_.variables[i].var_id);
+    entity_index_[m_.variables[i].var_id] = e;
+    UncertainParameter p;
+    p.name = prefix + m_.variables[i].var_id;
+    p.target = m_.variables[i].var_id;
+    p.pdf = u.pdf;
+    p.effect = u.effect;
+    p.num_sigmas = u.num_sigmas;
+    p.nominal = m_.variables[i].initial_value;
+    p.group = e;
+    std::vector<double> b;
+    for (const auto& bound : u.bounds) {
+      if (bound.size() != 1) report_.fail(u.bound_lines[0], "a variable's bounds are one value");
+      b.push_back(bound[0]);
+    }
+    set_bounds(p, b, report_, u.bound_lines[0]);
+    m_.var_parameter[i] = static_cast<std::uint32_t>(m_.parameters.size());
+    add_parameter(std::move(p), static_cast<std::uint32_t>(i), kNone, u.line);
+    return e;
+  }
+
+  // One parameter per point of table t; returns the table's entity index.
+  std::size_t add_table_uncertainty(const TableUncertainty& t, const UncertaintySpec& u,
+                                    const std::string& prefix) {
+    const std::size_t e = m_.correlation.members.size();
+    m_.correlation.members.push_back(prefix + t.id);
+    if (entity_index_.count(t.id)) {
+      report_.fail(t.node, "table '" + t.id + "' has the same id as an uncertain variable");
+    }
+    entity_index_[t.id] = e;
+    std::size_t points = 1;
+    for (const std::size_t d : t.dims) points *= d;
+    for (std::size_t k = 0; k < u.bounds.size(); ++k) {
+      if (u.bounds[k].size() != 1 && u.bounds[k].size() != points) {
+        report_.fail(u.bound_lines[k],
+                     "bounds of table '" + t.id + "' have " + std::to_string(u.bounds[k].size()) +
+                         " values; give one, or one per point (" + std::to_string(points) + ")");
+      }
+    }
+    for (std::size_t flat = 0; flat < points; ++flat) {
+      UncertainParameter p = table_point_parameter(t, u, flat, prefix);
+      p.group = e;
+      std::vector<double> b;
+      for (const auto& bound : u.bounds) b.push_back(bound.size() == 1 ? bound[0] : bound[flat]);
+      set_bounds(p, b, report_, u.bound_lines[0]);
+      add_parameter(std::move(p), kNone, static_cast<std::uint32_t>(t.data_begin + flat), u.line);
+    }
+    return e;
+  }
+
+  // The parameter of point `flat` (row-major, the last index fastest) of table t, bounds unset.
+  UncertainParameter table_point_parameter(const TableUncertainty& t, const UncertaintySpec& u,
+                                           std::size_t flat, const std::string& prefix) const {
+    UncertainParameter p;
+    std::size_t rest = flat;
+    p.point.assign(t.dims.size(), 0);
+    for (std::size_t k = t.dims.size(); k-- > 0;) {  // the last index varies fastest
+      p.point[k] = rest % t.dims[k];
+      rest /= t.dims[k];
+    }
+    p.name = prefix + t.id + "[";
+    for (std::size_t k = 0; k < p.point.size(); ++k) {
+      p.name += (k ? ";" : "") + std::to_string(p.point[k]);
+    }
+    p.name += "]";
+    p.target = t.id;
+    p.pdf = u.pdf;
+    p.effect = u.effect;
+    p.num_sigmas = u.num_sigmas;
+    p.nominal = m_.program.data[t.data_begin + flat];
+    return p;
+  }
+
+  // The entity a correlation link names; fails when it names none or its own entity e.
+  std::size_t linked_entity(const UncertaintySpec::Link& link, std::size_t e) const {
+    const auto other = entity(link.id);
+    if (!other) {
+      const bool exists =
+          m_.by_id.count(link.id) || grids_.count(link.id) || scattered_.count(link.id);
+      report_.fail(link.line, exists ? "uncertainty correlates with '" + link.id +
+                                           "', which has no uncertainty"
+                                     : "uncertainty correlates with '" + link.id +
+                                           "', which is not a defined variable or table");
+    }
+    if (*other == e) report_.fail(link.line, "an uncertainty cannot correlate with itself");
+    return *other;
   }
 
   void build_correlation(const std::vector<std::pair<UncertaintySpec, std::size_t>>& specs) {
@@ -283,18 +323,9 @@ class Loader {
     int first_line = 0;
     for (const auto& [u, e] : specs) {
       for (const auto& link : u.links) {
-        const auto other = entity(link.id);
-        if (!other) {
-          const bool exists =
-              m_.by_id.count(link.id) || grids_.count(link.id) || scattered_.count(link.id);
-          report_.fail(link.line, exists ? "uncertainty correlates with '" + link.id +
-                                               "', which has no uncertainty"
-                                         : "uncertainty correlates with '" + link.id +
-                                               "', which is not a defined variable or table");
-        }
-        if (*other == e) report_.fail(link.line, "an uncertainty cannot correlate with itself");
+        const std::size_t other = linked_entity(link, e);
         if (!link.has_coefficient) continue;
-        const auto a = static_cast<Eigen::Index>(e), b = static_cast<Eigen::Index>(*other);
+        const auto a = static_cast<Eigen::Index>(e), b = static_cast<Eigen::Index>(other);
         if (set(a, b) && c(a, b) != link.coefficient) {
           report_.fail(link.line, "two different correlation coefficients between '" +
                                       m_.correlation.members[e] + "' and '" + link.id + "'");
@@ -304,18 +335,20 @@ class Loader {
         if (!first_line) first_line = link.line;
       }
     }
-    if (n > 1 && first_line) {
-      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(c, Eigen::EigenvaluesOnly);
-      const double smallest = eig.eigenvalues().minCoeff();
-      if (smallest < -1e-12) {
-        char buf[32];
-        std::snprintf(buf, sizeof buf, "%.6g", smallest);
-        report_.fail(first_line, std::string("the correlation matrix is not positive "
-                                             "semidefinite (smallest eigenvalue ") +
-                                     buf + ")");
-      }
-    }
+    if (n > 1 && first_line) check_semidefinite(c, first_line);
     m_.correlation.matrix.assign(c.data(), c.data() + c.size());
+  }
+
+  void check_semidefinite(const Eigen::MatrixXd& c, int line) const {
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(c, Eigen::EigenvaluesOnly);
+    const double smallest = eig.eigenvalues().minCoeff();
+    if (smallest < -1e-12) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.6g", smallest);
+      report_.fail(line, std::string("the correlation matrix is not positive "
+                                     "semidefinite (smallest eigenvalue ") +
+                             buf + ")");
+    }
   }
 
  private:
@@ -552,185 +585,222 @@ class Loader {
     return static_cast<std::uint32_t>(it->second);
   }
 
-  void read_function(const xmlNode* node) {
-    const std::string fname = trimmed(attribute(node, "name").value_or("(unnamed)"));
-    const std::string user = "function '" + fname + "'";
-    collect_provenance(node, user);
-    struct Ref {
-      std::uint32_t var;
-      std::optional<double> min, max;
-      bool extrapolate_lo = false, extrapolate_hi = false;
-      const xmlNode* node;
-      Interp interp = Interp::kLinear;
-    };
-    std::vector<Ref> inputs;
+  // An input of a function: independentVarRef (or a simple function's independentVarPts).
+  struct InputRef {
+    std::uint32_t var;
+    std::optional<double> min, max;
+    bool extrapolate_lo = false, extrapolate_hi = false;
+    const xmlNode* node;
+    Interp interp = Interp::kLinear;
+  };
+
+  // What a <function>'s children name: a table with its inputs and output, or a simple
+  // function's points.
+  struct FunctionParts {
+    std::vector<InputRef> inputs;
     std::optional<std::uint32_t> output;
     Grid* grid = nullptr;
     Scattered* scattered = nullptr;
     std::vector<const xmlNode*> simple_inputs;
     const xmlNode* simple_output = nullptr;
+  };
+
+  void read_function(const xmlNode* node) {
+    const std::string fname = trimmed(attribute(node, "name").value_or("(unnamed)"));
+    const std::string user = "function '" + fname + "'";
+    collect_provenance(node, user);
+    FunctionParts f;
     for (const xmlNode* c = first_element(node); c; c = next_element(c)) {
-      const std::string_view name = local_name(c);
-      if (name == "independentVarRef") {
-        Ref r{variable(report_.required_attribute(c, "varID"), c, user),
-              report_.optional_number_attribute(c, "min"),
-              report_.optional_number_attribute(c, "max"),
-              false,
-              false,
-              c,
-              Interp::kLinear};
-        extrapolation(c, r.extrapolate_lo, r.extrapolate_hi);
-        r.interp = interpolation(c);
-        inputs.push_back(r);
-      } else if (name == "dependentVarRef") {
-        output = variable(report_.required_attribute(c, "varID"), c, user);
-      } else if (name == "functionDefn") {
-        const xmlNode* def = first_element(c);
-        if (def && (is(def, "griddedTableDef") || is(def, "griddedTable"))) {
-          grid = &read_grid(def, false);
-          if (grid->id.empty()) grid->id = fname;
-        } else if (def && is(def, "griddedTableRef")) {
-          const std::string id = report_.required_attribute(def, "gtID");
-          const auto it = grids_.find(id);
-          if (it == grids_.end())
-            report_.fail(def, user + " refers to undefined griddedTableDef '" + id + "'");
-          grid = &it->second;
-        } else if (def && (is(def, "ungriddedTableDef") || is(def, "ungriddedTable"))) {
-          scattered = &read_scattered(def, false);
-          if (scattered->id.empty()) scattered->id = fname;
-        } else if (def && is(def, "ungriddedTableRef")) {
-          const std::string id = report_.required_attribute(def, "utID");
-          const auto it = scattered_.find(id);
-          if (it == scattered_.end())
-            report_.fail(def, user + " refers to undefined ungriddedTableDef '" + id + "'");
-          scattered = &it->second;
-        } else {
-          report_.fail(c, user +
-                              " needs a griddedTableDef, griddedTable, griddedTableRef, "
-                              "ungriddedTableDef, ungriddedTable or ungriddedTableRef");
-        }
-      } else if (name == "independentVarPts") {
-        simple_inputs.push_back(c);
-      } else if (name == "dependentVarPts") {
-        if (simple_output) report_.fail(c, user + " has two dependentVarPts");
-        simple_output = c;
-      } else if (name != "description" && name != "provenance" && name != "provenanceRef") {
-        report_.fail(c, "unsupported element <" + std::string(name) + "> in " + user);
-      }
+      read_function_part(c, fname, user, f);
     }
-    if (!simple_inputs.empty() || simple_output) {
-      // A simple function (DAVE-ML 2.0 reference, function, independentVarPts,
-      // dependentVarPts): its own breakpoints and values, compiled as an inline gridded table.
-      if (!inputs.empty() || output || grid || scattered) {
-        report_.fail(node, user +
-                               " mixes independentVarPts/dependentVarPts with "
-                               "independentVarRef/dependentVarRef/functionDefn");
-      }
-      if (simple_inputs.empty()) report_.fail(simple_output, user + " has no independentVarPts");
-      if (!simple_output) report_.fail(node, user + " has no dependentVarPts");
-      grid = &simple_grid(fname, user, simple_inputs, simple_output);
-      for (const xmlNode* c : simple_inputs) {
-        Ref r{variable(report_.required_attribute(c, "varID"), c, user),
-              std::nullopt,
-              std::nullopt,
-              false,
-              false,
-              c,
-              interpolation(c)};
-        extrapolation(c, r.extrapolate_lo, r.extrapolate_hi);
-        check_units(c, r.var, user);
-        inputs.push_back(r);
-      }
-      output = variable(report_.required_attribute(simple_output, "varID"), simple_output, user);
-      check_units(simple_output, *output, user);
+    if (!f.simple_inputs.empty() || f.simple_output) read_simple_function(node, fname, user, f);
+    if (!f.output) report_.fail(node, user + " has no dependentVarRef");
+    if (!f.grid && !f.scattered) report_.fail(node, user + " has no functionDefn");
+    if (f.scattered) return add_scattered_function(node, user, f);
+    add_gridded_function(node, user, f);
+  }
+
+  void read_function_part(const xmlNode* c, const std::string& fname, const std::string& user,
+                          FunctionParts& f) {
+    const std::string_view name = local_name(c);
+    if (name == "independentVarRef") {
+      InputRef r{variable(report_.required_attribute(c, "varID"), c, user),
+                 report_.optional_number_attribute(c, "min"),
+                 report_.optional_number_attribute(c, "max"),
+                 false,
+                 false,
+                 c,
+                 Interp::kLinear};
+      extrapolation(c, r.extrapolate_lo, r.extrapolate_hi);
+      r.interp = interpolation(c);
+      f.inputs.push_back(r);
+    } else if (name == "dependentVarRef") {
+      f.output = variable(report_.required_attribute(c, "varID"), c, user);
+    } else if (name == "functionDefn") {
+      read_function_defn(c, fname, user, f);
+    } else if (name == "independentVarPts") {
+      f.simple_inputs.push_back(c);
+    } else if (name == "dependentVarPts") {
+      if (f.simple_output) report_.fail(c, user + " has two dependentVarPts");
+      f.simple_output = c;
+    } else if (name != "description" && name != "provenance" && name != "provenanceRef") {
+      report_.fail(c, "unsupported element <" + std::string(name) + "> in " + user);
     }
-    if (!output) report_.fail(node, user + " has no dependentVarRef");
-    if (!grid && !scattered) report_.fail(node, user + " has no functionDefn");
-    if (scattered) {
-      if (inputs.empty()) report_.fail(node, user + " has no independentVarRef");
-      store_scattered(*scattered, inputs.size(), node);
-      Table t;
-      t.kind = TableKind::kScattered;
-      t.axis_begin = static_cast<std::uint32_t>(m_.program.axes.size());
-      t.axis_count = static_cast<std::uint32_t>(inputs.size());
-      t.data_begin = scattered->data_begin;
-      t.scatter = scattered->scatter;
-      TableInfo info{scattered->id, {scattered->rows.size()}, m_.variables[*output].var_id, {}};
-      info.ungridded = true;
-      for (const Ref& r : inputs) {
-        Axis a;
-        a.var = r.var;
-        // min/max limit the input before the lookup; extrapolate has no meaning here.
-        a.lo = r.min.value_or(-std::numeric_limits<double>::infinity());
-        a.hi = r.max.value_or(std::numeric_limits<double>::infinity());
-        if (a.lo > a.hi) report_.fail(r.node, "min is above max");
-        m_.program.axes.push_back(a);
-        info.inputs.push_back(m_.variables[r.var].var_id);
-      }
-      m_.program.max_axes = std::max(m_.program.max_axes, t.axis_count);
-      add_table_source(node, *output, t, std::move(info), inputs);
-      return;
+  }
+
+  void read_function_defn(const xmlNode* c, const std::string& fname, const std::string& user,
+                          FunctionParts& f) {
+    const xmlNode* def = first_element(c);
+    if (def && (is(def, "griddedTableDef") || is(def, "griddedTable"))) {
+      f.grid = &read_grid(def, false);
+      if (f.grid->id.empty()) f.grid->id = fname;
+    } else if (def && is(def, "griddedTableRef")) {
+      const std::string id = report_.required_attribute(def, "gtID");
+      const auto it = grids_.find(id);
+      if (it == grids_.end())
+        report_.fail(def, user + " refers to undefined griddedTableDef '" + id + "'");
+      f.grid = &it->second;
+    } else if (def && (is(def, "ungriddedTableDef") || is(def, "ungriddedTable"))) {
+      f.scattered = &read_scattered(def, false);
+      if (f.scattered->id.empty()) f.scattered->id = fname;
+    } else if (def && is(def, "ungriddedTableRef")) {
+      const std::string id = report_.required_attribute(def, "utID");
+      const auto it = scattered_.find(id);
+      if (it == scattered_.end())
+        report_.fail(def, user + " refers to undefined ungriddedTableDef '" + id + "'");
+      f.scattered = &it->second;
+    } else {
+      report_.fail(c, user +
+                          " needs a griddedTableDef, griddedTable, griddedTableRef, "
+                          "ungriddedTableDef, ungriddedTable or ungriddedTableRef");
     }
-    store_grid(*grid);
-    if (inputs.size() != grid->bp_ids.size()) {
-      report_.fail(node, user + " has " + std::to_string(inputs.size()) +
-                             " independent variables but table '" + grid->id + "' has " +
-                             std::to_string(grid->bp_ids.size()) + " dimensions");
+  }
+
+  // A simple function (DAVE-ML 2.0 reference, function, independentVarPts, dependentVarPts):
+  // its own breakpoints and values, compiled as an inline gridded table.
+  void read_simple_function(const xmlNode* node, const std::string& fname, const std::string& user,
+                            FunctionParts& f) {
+    if (!f.inputs.empty() || f.output || f.grid || f.scattered) {
+      report_.fail(node, user +
+                             " mixes independentVarPts/dependentVarPts with "
+                             "independentVarRef/dependentVarRef/functionDefn");
+    }
+    if (f.simple_inputs.empty()) report_.fail(f.simple_output, user + " has no independentVarPts");
+    if (!f.simple_output) report_.fail(node, user + " has no dependentVarPts");
+    f.grid = &simple_grid(fname, user, f.simple_inputs, f.simple_output);
+    for (const xmlNode* c : f.simple_inputs) {
+      InputRef r{variable(report_.required_attribute(c, "varID"), c, user),
+                 std::nullopt,
+                 std::nullopt,
+                 false,
+                 false,
+                 c,
+                 interpolation(c)};
+      extrapolation(c, r.extrapolate_lo, r.extrapolate_hi);
+      check_units(c, r.var, user);
+      f.inputs.push_back(r);
+    }
+    f.output =
+        variable(report_.required_attribute(f.simple_output, "varID"), f.simple_output, user);
+    check_units(f.simple_output, *f.output, user);
+  }
+
+  void add_scattered_function(const xmlNode* node, const std::string& user,
+                              const FunctionParts& f) {
+    Scattered& scattered = *f.scattered;
+    if (f.inputs.empty()) report_.fail(node, user + " has no independentVarRef");
+    store_scattered(scattered, f.inputs.size(), node);
+    Table t;
+    t.kind = TableKind::kScattered;
+    t.axis_begin = static_cast<std::uint32_t>(m_.program.axes.size());
+    t.axis_count = static_cast<std::uint32_t>(f.inputs.size());
+    t.data_begin = scattered.data_begin;
+    t.scatter = scattered.scatter;
+    TableInfo info{scattered.id, {scattered.rows.size()}, m_.variables[*f.output].var_id, {}};
+    info.ungridded = true;
+    for (const InputRef& r : f.inputs) {
+      Axis a;
+      a.var = r.var;
+      // min/max limit the input before the lookup; extrapolate has no meaning here.
+      a.lo = r.min.value_or(-std::numeric_limits<double>::infinity());
+      a.hi = r.max.value_or(std::numeric_limits<double>::infinity());
+      if (a.lo > a.hi) report_.fail(r.node, "min is above max");
+      m_.program.axes.push_back(a);
+      info.inputs.push_back(m_.variables[r.var].var_id);
+    }
+    m_.program.max_axes = std::max(m_.program.max_axes, t.axis_count);
+    add_table_source(node, *f.output, t, std::move(info), f.inputs);
+  }
+
+  void add_gridded_function(const xmlNode* node, const std::string& user, const FunctionParts& f) {
+    const Grid& grid = *f.grid;
+    store_grid(*f.grid);
+    if (f.inputs.size() != grid.bp_ids.size()) {
+      report_.fail(node, user + " has " + std::to_string(f.inputs.size()) +
+                             " independent variables but table '" + grid.id + "' has " +
+                             std::to_string(grid.bp_ids.size()) + " dimensions");
     }
 
     Table t;
     t.axis_begin = static_cast<std::uint32_t>(m_.program.axes.size());
-    t.axis_count = static_cast<std::uint32_t>(inputs.size());
-    t.data_begin = grid->data_begin;
-    TableInfo info{grid->id, {}, m_.variables[*output].var_id, {}};
+    t.axis_count = static_cast<std::uint32_t>(f.inputs.size());
+    t.data_begin = grid.data_begin;
+    TableInfo info{grid.id, {}, m_.variables[*f.output].var_id, {}};
     std::uint32_t stride = 1;
-    std::vector<Axis> axes(inputs.size());
+    std::vector<Axis> axes(f.inputs.size());
     std::size_t weights = 0;
-    for (std::size_t k = inputs.size(); k-- > 0;) {
+    for (std::size_t k = f.inputs.size(); k-- > 0;) {
       // The last breakpoint set varies fastest in a DAVE-ML dataTable.
-      const Breakpoints& bp = breakpoints_.at(grid->bp_ids[k]);
-      Axis& a = axes[k];
-      a.var = inputs[k].var;
-      a.bp_count = static_cast<std::uint32_t>(bp.values.size());
-      a.bp_begin = bp_offset(bp);
-      a.stride = stride;
-      stride *= a.bp_count;
-      const double inf = std::numeric_limits<double>::infinity();
-      a.lo = inputs[k].extrapolate_lo ? -inf : bp.values.front();
-      a.hi = inputs[k].extrapolate_hi ? inf : bp.values.back();
-      a.interp = inputs[k].interp;
-      if (a.interp == Interp::kDiscrete || a.interp == Interp::kFloor ||
-          a.interp == Interp::kCeiling) {
-        // The reference: extrapolate means nothing for the discrete kinds.
-        a.lo = bp.values.front();
-        a.hi = bp.values.back();
-      }
-      if (inputs[k].min) a.lo = std::max(a.lo, *inputs[k].min);
-      if (inputs[k].max) a.hi = std::min(a.hi, *inputs[k].max);
-      if (a.lo > a.hi) report_.fail(inputs[k].node, "min is above max");
-      if (a.interp != Interp::kLinear) t.kind = TableKind::kGridded;
-      if (a.interp == Interp::kQuadratic || a.interp == Interp::kCubic) {
-        weights += a.bp_count;
-        a.spline_begin = static_cast<std::uint32_t>(m_.program.spline.size());
-        const std::vector<double> mat = a.interp == Interp::kCubic
-                                            ? cubic_spline_matrix(bp.values)
-                                            : quadratic_spline_matrix(bp.values);
-        m_.program.spline.insert(m_.program.spline.end(), mat.begin(), mat.end());
-      } else {
-        weights += 2;
-      }
+      axes[k] = gridded_axis(breakpoints_.at(grid.bp_ids[k]), f.inputs[k], stride, t, weights);
     }
     if (weights > kMaxGriddedWeights) {
       report_.fail(node, user + ": its spline axes have more than " +
                              std::to_string(kMaxGriddedWeights) + " breakpoints in all");
     }
-    for (std::size_t k = 0; k < inputs.size(); ++k) {
+    for (std::size_t k = 0; k < f.inputs.size(); ++k) {
       info.dims.push_back(axes[k].bp_count);
       info.inputs.push_back(m_.variables[axes[k].var].var_id);
     }
     m_.program.axes.insert(m_.program.axes.end(), axes.begin(), axes.end());
     m_.program.max_axes = std::max(m_.program.max_axes, t.axis_count);
-    add_table_source(node, *output, t, std::move(info), inputs);
+    add_table_source(node, *f.output, t, std::move(info), f.inputs);
+  }
+
+  // One axis of a gridded table over breakpoints `bp`; `stride` steps to the next (slower)
+  // axis, `t` turns gridded at a non-linear axis, `weights` counts interpolation weights.
+  Axis gridded_axis(const Breakpoints& bp, const InputRef& in, std::uint32_t& stride, Table& t,
+                    std::size_t& weights) {
+    Axis a;
+    a.var = in.var;
+    a.bp_count = static_cast<std::uint32_t>(bp.values.size());
+    a.bp_begin = bp_offset(bp);
+    a.stride = stride;
+    stride *= a.bp_count;
+    const double inf = std::numeric_limits<double>::infinity();
+    a.lo = in.extrapolate_lo ? -inf : bp.values.front();
+    a.hi = in.extrapolate_hi ? inf : bp.values.back();
+    a.interp = in.interp;
+    if (a.interp == Interp::kDiscrete || a.interp == Interp::kFloor ||
+        a.interp == Interp::kCeiling) {
+      // The reference: extrapolate means nothing for the discrete kinds.
+      a.lo = bp.values.front();
+      a.hi = bp.values.back();
+    }
+    if (in.min) a.lo = std::max(a.lo, *in.min);
+    if (in.max) a.hi = std::min(a.hi, *in.max);
+    if (a.lo > a.hi) report_.fail(in.node, "min is above max");
+    if (a.interp != Interp::kLinear) t.kind = TableKind::kGridded;
+    if (a.interp == Interp::kQuadratic || a.interp == Interp::kCubic) {
+      weights += a.bp_count;
+      a.spline_begin = static_cast<std::uint32_t>(m_.program.spline.size());
+      const std::vector<double> mat = a.interp == Interp::kCubic
+                                          ? cubic_spline_matrix(bp.values)
+                                          : quadratic_spline_matrix(bp.values);
+      m_.program.spline.insert(m_.program.spline.end(), mat.begin(), mat.end());
+    } else {
+      weights += 2;
+    }
+    return a;
   }
 
   template <class Refs>
@@ -968,49 +1038,56 @@ class Loader {
       StaticShot s;
       s.name =
           trimmed(attribute(shot, "name").value_or("shot " + std::to_string(m_.shots.size() + 1)));
-      if (const xmlNode* in = find_child(shot, "checkInputs")) {
-        for (const xmlNode* sig = first_element(in); sig; sig = next_element(sig)) {
-          const std::uint32_t var = signal_variable(sig);
-          if (!m_.variables[var].is_input) {
-            report_.fail(sig,
-                         "check input '" + m_.variables[var].var_id + "' is a computed variable");
-          }
-          s.inputs.push_back({var, signal_value(sig, var)});
-        }
-      }
-      if (const xmlNode* out = find_child(shot, "checkOutputs")) {
-        for (const xmlNode* sig = first_element(out); sig; sig = next_element(sig)) {
-          const std::uint32_t var = signal_variable(sig);
-          ShotOutput o{var, signal_value(sig, var), 0.0};
-          const xmlNode* tol = find_child(sig, "tol");
-          // Without a tolerance a rounding-level match is required.
-          o.tol = tol ? report_.number(trimmed(own_text(tol)), line_of(tol), "<tol>") : 1e-9;
-          if (!(o.tol > 0.0)) report_.fail(tol, "tolerance must be positive");
-          s.outputs.push_back(o);
-        }
-      }
+      if (const xmlNode* in = find_child(shot, "checkInputs")) read_check_inputs(in, s);
+      if (const xmlNode* out = find_child(shot, "checkOutputs")) read_check_outputs(out, s);
       if (const xmlNode* internal = find_child(shot, "internalValues")) {
-        // Without their own tol, internal values are held to the shot's loosest output
-        // tolerance (1e-9 when the shot has no outputs): F16_aero's carry none.
-        double fallback = 0.0;
-        for (const ShotOutput& o : s.outputs) fallback = std::max(fallback, o.tol);
-        if (fallback == 0.0) fallback = 1e-9;
-        for (const xmlNode* sig = first_element(internal); sig; sig = next_element(sig)) {
-          const std::uint32_t var = signal_variable(sig);
-          ShotOutput o{var, signal_value(sig, var), fallback};
-          if (const xmlNode* tol = find_child(sig, "tol")) {
-            o.tol = report_.number(trimmed(own_text(tol)), line_of(tol), "<tol>");
-            if (!(o.tol > 0.0)) report_.fail(tol, "tolerance must be positive");
-          }
-          s.internals.push_back(o);
-        }
-        std::stable_sort(s.internals.begin(), s.internals.end(),
-                         [&](const ShotOutput& x, const ShotOutput& y) {
-                           return m_.eval_rank[x.var] < m_.eval_rank[y.var];
-                         });
+        read_internal_values(internal, s);
       }
       m_.shots.push_back(std::move(s));
     }
+  }
+
+  void read_check_inputs(const xmlNode* in, StaticShot& s) {
+    for (const xmlNode* sig = first_element(in); sig; sig = next_element(sig)) {
+      const std::uint32_t var = signal_variable(sig);
+      if (!m_.variables[var].is_input) {
+        report_.fail(sig, "check input '" + m_.variables[var].var_id + "' is a computed variable");
+      }
+      s.inputs.push_back({var, signal_value(sig, var)});
+    }
+  }
+
+  void read_check_outputs(const xmlNode* out, StaticShot& s) {
+    for (const xmlNode* sig = first_element(out); sig; sig = next_element(sig)) {
+      const std::uint32_t var = signal_variable(sig);
+      ShotOutput o{var, signal_value(sig, var), 0.0};
+      const xmlNode* tol = find_child(sig, "tol");
+      // Without a tolerance a rounding-level match is required.
+      o.tol = tol ? report_.number(trimmed(own_text(tol)), line_of(tol), "<tol>") : 1e-9;
+      if (!(o.tol > 0.0)) report_.fail(tol, "tolerance must be positive");
+      s.outputs.push_back(o);
+    }
+  }
+
+  void read_internal_values(const xmlNode* internal, StaticShot& s) {
+    // Without their own tol, internal values are held to the shot's loosest output
+    // tolerance (1e-9 when the shot has no outputs): F16_aero's carry none.
+    double fallback = 0.0;
+    for (const ShotOutput& o : s.outputs) fallback = std::max(fallback, o.tol);
+    if (fallback == 0.0) fallback = 1e-9;
+    for (const xmlNode* sig = first_element(internal); sig; sig = next_element(sig)) {
+      const std::uint32_t var = signal_variable(sig);
+      ShotOutput o{var, signal_value(sig, var), fallback};
+      if (const xmlNode* tol = find_child(sig, "tol")) {
+        o.tol = report_.number(trimmed(own_text(tol)), line_of(tol), "<tol>");
+        if (!(o.tol > 0.0)) report_.fail(tol, "tolerance must be positive");
+      }
+      s.internals.push_back(o);
+    }
+    std::stable_sort(s.internals.begin(), s.internals.end(),
+                     [&](const ShotOutput& x, const ShotOutput& y) {
+                       return m_.eval_rank[x.var] < m_.eval_rank[y.var];
+                     });
   }
 
   Model::Impl& m_;
