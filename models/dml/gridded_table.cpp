@@ -62,6 +62,44 @@ void spline_weights(const Program& p, const Axis& a, const double* bp, double x,
   }
 }
 
+inline void linear_weights(const double* bp, std::uint32_t n, double x, bool clamped,
+                           Weights& out) {
+  const std::uint32_t j = interval(bp, n, x);
+  const double h = bp[j + 1] - bp[j];
+  const double t = (x - bp[j]) / h;
+  out.first = j;
+  out.count = 2;
+  out.w[0] = 1.0 - t;
+  out.w[1] = t;
+  out.dw[0] = clamped ? 0.0 : -1.0 / h;
+  out.dw[1] = clamped ? 0.0 : 1.0 / h;
+}
+
+// Discrete, floor and ceiling: the one breakpoint the value is taken from.
+inline std::uint32_t picked_breakpoint(Interp interp, const double* bp, std::uint32_t n, double x) {
+  const std::uint32_t j = interval(bp, n, x);
+  if (interp == Interp::kDiscrete) {
+    // Nearest breakpoint; the exact midpoint goes to the upper one.
+    return x - bp[j] >= bp[j + 1] - x ? j + 1 : j;
+  }
+  if (interp == Interp::kFloor) return x >= bp[j + 1] ? j + 1 : j;
+  return x > bp[j] ? j + 1 : j;
+}
+
+inline void spline_axis_weights(const Program& p, const Axis& a, const double* bp, double x,
+                                bool clamped, Weights& out) {
+  const std::uint32_t n = a.bp_count;
+  out.first = 0;
+  out.count = n;
+  // Beyond the breakpoints (extrapolation on) the spline continues along its end tangent.
+  const double end = std::clamp(x, bp[0], bp[n - 1]);
+  spline_weights(p, a, bp, end, out.w, out.dw);
+  if (end != x) {
+    for (std::uint32_t i = 0; i < n; ++i) out.w[i] += (x - end) * out.dw[i];
+  }
+  if (clamped) std::fill(out.dw, out.dw + n, 0.0);
+}
+
 void axis_weights(const Program& p, const Axis& a, double x_in, Weights& out) {
   const double* bp = p.breakpoints.data() + a.bp_begin;
   const std::uint32_t n = a.bp_count;
@@ -75,50 +113,19 @@ void axis_weights(const Program& p, const Axis& a, double x_in, Weights& out) {
   const bool clamped = x_in < a.lo || x_in > a.hi;
   const double x = std::clamp(x_in, a.lo, a.hi);
   switch (a.interp) {
-    case Interp::kLinear: {
-      const std::uint32_t j = interval(bp, n, x);
-      const double h = bp[j + 1] - bp[j];
-      const double t = (x - bp[j]) / h;
-      out.first = j;
-      out.count = 2;
-      out.w[0] = 1.0 - t;
-      out.w[1] = t;
-      out.dw[0] = clamped ? 0.0 : -1.0 / h;
-      out.dw[1] = clamped ? 0.0 : 1.0 / h;
-      return;
-    }
+    case Interp::kLinear:
+      return linear_weights(bp, n, x, clamped, out);
     case Interp::kDiscrete:
     case Interp::kFloor:
-    case Interp::kCeiling: {
-      const std::uint32_t j = interval(bp, n, x);
-      std::uint32_t pick = j;
-      if (a.interp == Interp::kDiscrete) {
-        // Nearest breakpoint; the exact midpoint goes to the upper one.
-        if (x - bp[j] >= bp[j + 1] - x) pick = j + 1;
-      } else if (a.interp == Interp::kFloor) {
-        pick = x >= bp[j + 1] ? j + 1 : j;
-      } else {
-        pick = x > bp[j] ? j + 1 : j;
-      }
-      out.first = pick;
+    case Interp::kCeiling:
+      out.first = picked_breakpoint(a.interp, bp, n, x);
       out.count = 1;
       out.w[0] = 1.0;
       out.dw[0] = 0.0;
       return;
-    }
     case Interp::kQuadratic:
-    case Interp::kCubic: {
-      out.first = 0;
-      out.count = n;
-      // Beyond the breakpoints (extrapolation on) the spline continues along its end tangent.
-      const double end = std::clamp(x, bp[0], bp[n - 1]);
-      spline_weights(p, a, bp, end, out.w, out.dw);
-      if (end != x) {
-        for (std::uint32_t i = 0; i < n; ++i) out.w[i] += (x - end) * out.dw[i];
-      }
-      if (clamped) std::fill(out.dw, out.dw + n, 0.0);
-      return;
-    }
+    case Interp::kCubic:
+      return spline_axis_weights(p, a, bp, x, clamped, out);
   }
 }
 

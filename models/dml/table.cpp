@@ -102,6 +102,35 @@ std::size_t brackets(const Program& program, const Table& table, std::uint32_t n
   return base;
 }
 
+// The data offset of corner c of the cell at `base` (bit n-1-k of c: upper along axis k);
+// false for a corner a single-breakpoint axis does not have.
+inline bool corner_offset(std::uint64_t c, const Axis* axes, const Bracket* br, std::uint32_t n,
+                          std::size_t base, std::size_t& offset) {
+  offset = base;
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const bool upper = (c >> (n - 1 - k)) & 1u;
+    if (br[k].single && upper) return false;
+    if (upper) offset += axes[k].stride;
+  }
+  return true;
+}
+
+// Adds corner c's share, its value times the other axes' weights, to each d/dx_k.
+inline void add_corner_gradient(std::uint64_t c, double value, const Bracket* br, std::uint32_t n,
+                                double* gradient) {
+  for (std::uint32_t k = 0; k < n; ++k) {
+    if (br[k].single || br[k].slope == 0.0) continue;
+    double partial = value * br[k].slope;
+    for (std::uint32_t j = 0; j < n; ++j) {
+      if (j == k || br[j].single) continue;
+      const bool upper = (c >> (n - 1 - j)) & 1u;
+      partial *= upper ? br[j].fraction : 1.0 - br[j].fraction;
+    }
+    const bool upper_k = (c >> (n - 1 - k)) & 1u;
+    gradient[k] += upper_k ? partial : -partial;
+  }
+}
+
 double interpolate_linear(const Program& program, const Table& table, const double* data,
                           const double* x, double* gradient, BracketCache* cache) {
   constexpr std::uint32_t kMaxAxes = 32;  // the loader rejects more
@@ -120,28 +149,8 @@ double interpolate_linear(const Program& program, const Table& table, const doub
   const std::uint64_t corners = std::uint64_t{1} << n;
   for (std::uint64_t c = 0; c < corners; ++c) {
     std::size_t offset = base;
-    bool skip = false;
-    for (std::uint32_t k = 0; k < n; ++k) {
-      const bool upper = (c >> (n - 1 - k)) & 1u;
-      if (br[k].single && upper) {
-        skip = true;
-        break;
-      }
-      if (upper) offset += axes[k].stride;
-    }
-    if (skip) continue;
-    const double value = data[offset];
-    for (std::uint32_t k = 0; k < n; ++k) {
-      if (br[k].single || br[k].slope == 0.0) continue;
-      double partial = value * br[k].slope;
-      for (std::uint32_t j = 0; j < n; ++j) {
-        if (j == k || br[j].single) continue;
-        const bool upper = (c >> (n - 1 - j)) & 1u;
-        partial *= upper ? br[j].fraction : 1.0 - br[j].fraction;
-      }
-      const bool upper_k = (c >> (n - 1 - k)) & 1u;
-      gradient[k] += upper_k ? partial : -partial;
-    }
+    if (!corner_offset(c, axes, br, n, base, offset)) continue;
+    add_corner_gradient(c, data[offset], br, n, gradient);
   }
   return result;
 }
