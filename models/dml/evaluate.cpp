@@ -116,6 +116,103 @@ void divide(T& x, const T& y) {
   }
 }
 
+// The ops' bodies with a branch or a loop, kept apart so run_ops reads as one dispatch; always
+// inlined so the interpreter compiles to the same flat switch.
+template <class T>
+[[gnu::always_inline]] inline void abs_op(T& x) {
+  if (value_of(x) < 0.0) x = -x;
+}
+
+// The principal value in (-pi/2, pi/2], as atan(1/x); arccot(0) = pi/2.
+template <class T>
+[[gnu::always_inline]] inline void acot_op(T& x) {
+  const double v = value_of(x);
+  const double f = v == 0.0 ? std::numbers::pi / 2.0 : std::atan(1.0 / v);
+  x = unary(x, f, [&] { return -1.0 / (1.0 + v * v); });
+}
+
+// x^(1/n); an odd integer degree takes the real root of a negative x.
+template <class T>
+[[gnu::always_inline]] inline void root_op(T& x, const T& n) {
+  const double xv = value_of(x), yv = value_of(n);
+  const bool odd = std::fmod(yv, 2.0) == 1.0;
+  const double f = !(yv > 0.0)         ? std::numeric_limits<double>::quiet_NaN()
+                   : (xv < 0.0 && odd) ? -std::pow(-xv, 1.0 / yv)
+                                       : std::pow(xv, 1.0 / yv);
+  if constexpr (kIsDouble<T>) {
+    x = f;
+  } else {
+    const double fx = xv == 0.0 ? 0.0 : f / (yv * xv);
+    const bool n_varies = !n.derivatives().isZero(0.0);
+    const double fn = n_varies && xv > 0.0 ? -f * std::log(xv) / (yv * yv) : 0.0;
+    x = detail::ScalarOps<T>::chain2(x, n, f, fx, fn);
+  }
+}
+
+// MathML rem with C's sign convention: a - b trunc(a/b), the sign of a.
+template <class T>
+[[gnu::always_inline]] inline void rem_op(T& x, const T& y) {
+  const double xv = value_of(x), yv = value_of(y);
+  if constexpr (kIsDouble<T>) {
+    x = std::fmod(xv, yv);
+  } else {
+    x = detail::ScalarOps<T>::chain2(x, y, std::fmod(xv, yv), 1.0, -std::trunc(xv / yv));
+  }
+}
+
+template <class T>
+[[gnu::always_inline]] inline void atan2_op(T& x, const T& y) {
+  const double xv = value_of(x), yv = value_of(y);
+  if constexpr (kIsDouble<T>) {
+    x = std::atan2(xv, yv);
+  } else {
+    const double r2 = xv * xv + yv * yv;
+    x = detail::ScalarOps<T>::chain2(x, y, std::atan2(xv, yv), yv / r2, -xv / r2);
+  }
+}
+
+// The n-ary ops combine y[0, n) into y[0].
+template <class T>
+[[gnu::always_inline]] inline void add_n(T* y, std::uint32_t n) {
+  for (T* i = y + 1; i < y + n; ++i) y[0] += *i;
+}
+
+template <class T>
+[[gnu::always_inline]] inline void multiply_n(T* y, std::uint32_t n) {
+  for (T* i = y + 1; i < y + n; ++i) multiply(y[0], *i);
+}
+
+template <class T>
+[[gnu::always_inline]] inline void extreme_n(T* y, std::uint32_t n, bool is_min) {
+  std::uint32_t best = 0;
+  for (std::uint32_t i = 1; i < n; ++i) {
+    const double v = value_of(y[i]), b = value_of(y[best]);
+    if (is_min ? v < b : v > b) best = i;
+  }
+  if (best != 0) y[0] = y[best];
+}
+
+template <class T>
+[[gnu::always_inline]] inline bool all_n(const T* y, std::uint32_t n) {
+  bool all = true;
+  for (std::uint32_t i = 0; i < n; ++i) all = all && value_of(y[i]) != 0.0;
+  return all;
+}
+
+template <class T>
+[[gnu::always_inline]] inline bool odd_n(const T* y, std::uint32_t n) {
+  bool odd = false;
+  for (std::uint32_t i = 0; i < n; ++i) odd = odd != (value_of(y[i]) != 0.0);
+  return odd;
+}
+
+template <class T>
+[[gnu::always_inline]] inline bool any_n(const T* y, std::uint32_t n) {
+  bool any = false;
+  for (std::uint32_t i = 0; i < n; ++i) any = any || value_of(y[i]) != 0.0;
+  return any;
+}
+
 // One flat switch, each op moving the stack pointer itself: the interpreter's dispatch is most
 // of an expression's cost, so no op pays for another's operand counting. The topmost value
 // lives in `tos`, out of memory: most ops read and replace it, and a value that goes through
@@ -140,7 +237,7 @@ void run_ops(const Program& p, const Step& st, const T* values, T* s, const Ctx<
         tos = -tos;
         break;
       case OpCode::kAbs:
-        if (value_of(tos) < 0.0) tos = -tos;
+        abs_op(tos);
         break;
       case OpCode::kSqrt: {
         const double f = std::sqrt(value_of(tos));
@@ -225,15 +322,11 @@ void run_ops(const Program& p, const Step& st, const T* values, T* s, const Ctx<
                     [&] { return -1.0 / (std::abs(v) * std::sqrt(v * v - 1.0)); });
         break;
       }
-      case OpCode::kAcot: {
-        // The principal value in (-pi/2, pi/2], as atan(1/x); arccot(0) = pi/2.
-        const double v = value_of(tos);
-        const double f = v == 0.0 ? std::numbers::pi / 2.0 : std::atan(1.0 / v);
-        tos = unary(tos, f, [&] { return -1.0 / (1.0 + v * v); });
+      case OpCode::kAcot:
+        acot_op(tos);
         break;
-      }
       case OpCode::kNot:
-        tos = constant<T>(value_of(tos) == 0.0 ? 1.0 : 0.0, ctx);
+        tos = constant<T>(static_cast<double>(value_of(tos) == 0.0), ctx);
         break;
       case OpCode::kSub:
         sp[-1] -= tos;
@@ -247,51 +340,22 @@ void run_ops(const Program& p, const Step& st, const T* values, T* s, const Ctx<
         sp[-1] = power(sp[-1], tos);
         tos = *--sp;
         break;
-      case OpCode::kRoot: {
-        // x^(1/n); an odd integer degree takes the real root of a negative x.
-        const double xv = value_of(sp[-1]), yv = value_of(tos);
-        const bool odd = std::fmod(yv, 2.0) == 1.0;
-        const double f = !(yv > 0.0)         ? std::numeric_limits<double>::quiet_NaN()
-                         : (xv < 0.0 && odd) ? -std::pow(-xv, 1.0 / yv)
-                                             : std::pow(xv, 1.0 / yv);
-        if constexpr (kIsDouble<T>) {
-          sp[-1] = f;
-        } else {
-          const double fx = xv == 0.0 ? 0.0 : f / (yv * xv);
-          const bool n_varies = !tos.derivatives().isZero(0.0);
-          const double fn = n_varies && xv > 0.0 ? -f * std::log(xv) / (yv * yv) : 0.0;
-          sp[-1] = detail::ScalarOps<T>::chain2(sp[-1], tos, f, fx, fn);
-        }
+      case OpCode::kRoot:
+        root_op(sp[-1], tos);
         tos = *--sp;
         break;
-      }
-      case OpCode::kRem: {
-        // MathML rem with C's sign convention: a - b trunc(a/b), the sign of a.
-        const double xv = value_of(sp[-1]), yv = value_of(tos);
-        if constexpr (kIsDouble<T>) {
-          sp[-1] = std::fmod(xv, yv);
-        } else {
-          sp[-1] = detail::ScalarOps<T>::chain2(sp[-1], tos, std::fmod(xv, yv), 1.0,
-                                                -std::trunc(xv / yv));
-        }
+      case OpCode::kRem:
+        rem_op(sp[-1], tos);
         tos = *--sp;
         break;
-      }
       case OpCode::kQuotient:
         sp[-1] = constant<T>(std::trunc(value_of(sp[-1]) / value_of(tos)), ctx);
         tos = *--sp;
         break;
-      case OpCode::kAtan2: {
-        const double xv = value_of(sp[-1]), yv = value_of(tos);
-        if constexpr (kIsDouble<T>) {
-          sp[-1] = std::atan2(xv, yv);
-        } else {
-          const double r2 = xv * xv + yv * yv;
-          sp[-1] = detail::ScalarOps<T>::chain2(sp[-1], tos, std::atan2(xv, yv), yv / r2, -xv / r2);
-        }
+      case OpCode::kAtan2:
+        atan2_op(sp[-1], tos);
         tos = *--sp;
         break;
-      }
       case OpCode::kLt:
         sp[-1] = constant<T>(value_of(sp[-1]) < value_of(tos), ctx);
         tos = *--sp;
@@ -319,7 +383,7 @@ void run_ops(const Program& p, const Step& st, const T* values, T* s, const Ctx<
       case OpCode::kAdd: {
         *sp++ = tos;
         T* y = sp - op.arg;
-        for (T* i = y + 1; i < sp; ++i) y[0] += *i;
+        add_n(y, op.arg);
         tos = y[0];
         sp = y;
         break;
@@ -327,7 +391,7 @@ void run_ops(const Program& p, const Step& st, const T* values, T* s, const Ctx<
       case OpCode::kMul: {
         *sp++ = tos;
         T* y = sp - op.arg;
-        for (T* i = y + 1; i < sp; ++i) multiply(y[0], *i);
+        multiply_n(y, op.arg);
         tos = y[0];
         sp = y;
         break;
@@ -336,12 +400,7 @@ void run_ops(const Program& p, const Step& st, const T* values, T* s, const Ctx<
       case OpCode::kMax: {
         *sp++ = tos;
         T* y = sp - op.arg;
-        std::uint32_t best = 0;
-        for (std::uint32_t i = 1; i < op.arg; ++i) {
-          const double v = value_of(y[i]), b = value_of(y[best]);
-          if (op.code == OpCode::kMin ? v < b : v > b) best = i;
-        }
-        if (best != 0) y[0] = y[best];
+        extreme_n(y, op.arg, op.code == OpCode::kMin);
         tos = y[0];
         sp = y;
         break;
@@ -349,9 +408,7 @@ void run_ops(const Program& p, const Step& st, const T* values, T* s, const Ctx<
       case OpCode::kAnd: {
         *sp++ = tos;
         T* y = sp - op.arg;
-        bool all = true;
-        for (std::uint32_t i = 0; i < op.arg; ++i) all = all && value_of(y[i]) != 0.0;
-        y[0] = constant<T>(all, ctx);
+        y[0] = constant<T>(all_n(y, op.arg), ctx);
         tos = y[0];
         sp = y;
         break;
@@ -359,9 +416,7 @@ void run_ops(const Program& p, const Step& st, const T* values, T* s, const Ctx<
       case OpCode::kXor: {
         *sp++ = tos;
         T* y = sp - op.arg;
-        bool odd = false;
-        for (std::uint32_t i = 0; i < op.arg; ++i) odd = odd != (value_of(y[i]) != 0.0);
-        y[0] = constant<T>(odd, ctx);
+        y[0] = constant<T>(odd_n(y, op.arg), ctx);
         tos = y[0];
         sp = y;
         break;
@@ -369,9 +424,7 @@ void run_ops(const Program& p, const Step& st, const T* values, T* s, const Ctx<
       case OpCode::kOr: {
         *sp++ = tos;
         T* y = sp - op.arg;
-        bool any = false;
-        for (std::uint32_t i = 0; i < op.arg; ++i) any = any || value_of(y[i]) != 0.0;
-        y[0] = constant<T>(any, ctx);
+        y[0] = constant<T>(any_n(y, op.arg), ctx);
         tos = y[0];
         sp = y;
         break;
