@@ -155,70 +155,48 @@ std::string DispersionSpec::canonical() const {
   return out;
 }
 
-DispersionSpec parse_dispersions(const std::string& text, const std::string& path,
-                                 bool other_sections_allowed) {
+namespace {
+
+struct CorrelationPair {
+  std::string a, b;
+  double rho;
+  int line;
+};
+
+// The state of parse_dispersions while it reads lines; fail() names the current line.
+struct DispersionParser {
+  const std::string& path;
+  bool other_sections_allowed;
   DispersionSpec spec;
-  spec.source = path;
-  struct Pair {
-    std::string a, b;
-    double rho;
-    int line;
-  };
-  std::vector<Pair> pairs;
+  std::vector<CorrelationPair> pairs;
   std::string section;
   int line_no = 0;
-  std::size_t pos = 0;
-  while (pos <= text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string::npos) end = text.size();
-    std::string_view line(text.data() + pos, end - pos);
-    pos = end + 1;
-    ++line_no;
-    const auto fail = [&](const std::string& m) {
-      throw CaseError(path + ":" + std::to_string(line_no) + ": " + m);
-    };
-    const auto hash = comment_start(line);
-    if (hash != std::string_view::npos) line = line.substr(0, hash);
-    line = trim(line);
-    if (line.empty()) continue;
-    if (line.front() == '[') {
-      if (line.back() != ']') fail("section header without a closing ']'");
-      section = std::string(trim(line.substr(1, line.size() - 2)));
-      if (!other_sections_allowed && section != "dispersion" && section != "correlation") {
-        fail("[" + section + "]: a dispersion file has only [dispersion] and [correlation]");
-      }
-      continue;
+
+  [[noreturn]] void fail(const std::string& m) const {
+    throw CaseError(path + ":" + std::to_string(line_no) + ": " + m);
+  }
+
+  void section_header(std::string_view line) {
+    if (line.back() != ']') fail("section header without a closing ']'");
+    section = std::string(trim(line.substr(1, line.size() - 2)));
+    if (!other_sections_allowed && section != "dispersion" && section != "correlation") {
+      fail("[" + section + "]: a dispersion file has only [dispersion] and [correlation]");
     }
-    if (section != "dispersion" && section != "correlation") {
-      if (!other_sections_allowed) fail("entry outside [dispersion] or [correlation]");
-      continue;
+  }
+
+  void correlation_entry(const std::vector<std::string>& lhs, const std::vector<std::string>& rhs) {
+    if (lhs.size() != 2 || rhs.size() != 1) {
+      fail("expected 'PARAMETER_A PARAMETER_B = RHO'");
     }
-    const auto eq = line.find('=');
-    if (eq == std::string_view::npos) fail("expected 'PARAMETER = DISTRIBUTION ...'");
-    const auto lhs = words(line.substr(0, eq));
-    const auto rhs = words(line.substr(eq + 1));
-    if (section == "correlation") {
-      if (lhs.size() != 2 || rhs.size() != 1) {
-        fail("expected 'PARAMETER_A PARAMETER_B = RHO'");
-      }
-      const auto rho = runner::parse_number(rhs[0]);
-      if (!rho || std::abs(*rho) > 1.0) {
-        fail(lhs[0] + " " + lhs[1] + ": \"" + rhs[0] + "\" is not a correlation in [-1, 1]");
-      }
-      if (lhs[0] == lhs[1]) fail(lhs[0] + ": a parameter's correlation with itself is 1");
-      pairs.push_back(Pair{lhs[0], lhs[1], *rho, line_no});
-      continue;
+    const auto rho = runner::parse_number(rhs[0]);
+    if (!rho || std::abs(*rho) > 1.0) {
+      fail(lhs[0] + " " + lhs[1] + ": \"" + rhs[0] + "\" is not a correlation in [-1, 1]");
     }
-    if (lhs.size() != 1 || rhs.empty()) fail("expected 'PARAMETER = DISTRIBUTION ...'");
-    if (lhs[0] == "dml_uncertainty") {
-      if (spec.dml_uncertainty_line) fail("dml_uncertainty given twice");
-      spec.dml_uncertainty = list_words(rhs);
-      spec.dml_uncertainty_line = line_no;
-      continue;
-    }
-    Dispersion d;
-    d.parameter = lhs[0];
-    d.line = line_no;
+    if (lhs[0] == lhs[1]) fail(lhs[0] + ": a parameter's correlation with itself is 1");
+    pairs.push_back(CorrelationPair{lhs[0], lhs[1], *rho, line_no});
+  }
+
+  void check_parameter_name(Dispersion& d) const {
     std::string s, n, k;
     if (runner::is_dml_parameter(d.parameter)) {
       if (!valid_dml_name(d.parameter)) {
@@ -237,12 +215,21 @@ DispersionSpec parse_dispersions(const std::string& text, const std::string& pat
         fail(d.parameter + ": given twice (first on line " + std::to_string(other.line) + ")");
       }
     }
+  }
+
+  std::vector<double> numbers(const Dispersion& d, const std::vector<std::string>& rhs) const {
     std::vector<double> x;
     for (std::size_t i = 1; i < rhs.size(); ++i) {
       const auto v = runner::parse_number(rhs[i]);
       if (!v) fail(d.parameter + ": \"" + rhs[i] + "\" is not a finite number");
       x.push_back(*v);
     }
+    return x;
+  }
+
+  // Fills d's distribution from "NAME NUMBERS..."; false for per_run (no bounds to check).
+  bool set_distribution(Dispersion& d, const std::vector<std::string>& rhs) const {
+    const std::vector<double> x = numbers(d, rhs);
     const auto need = [&](std::size_t count, const char* usage) {
       if (x.size() != count) fail(d.parameter + ": expected '" + usage + "'");
     };
@@ -267,37 +254,72 @@ DispersionSpec parse_dispersions(const std::string& text, const std::string& pat
         fail(d.parameter + ": per_run applies to the integer seed turbulence.seed only");
       }
       d.distribution = Distribution::per_run_seed;
-      spec.parameters.push_back(d);
-      continue;
+      return false;
     } else {
       fail(d.parameter + ": \"" + rhs[0] + "\" is not normal, uniform, truncnormal or per_run");
     }
+    return true;
+  }
+
+  void check_bounds(const Dispersion& d) const {
     if (d.distribution != Distribution::uniform && !(d.sigma > 0.0)) {
       fail(d.parameter + ": SIGMA must be positive");
     }
     if (d.distribution != Distribution::normal && !(d.low < d.high)) {
       fail(d.parameter + ": LOW must be below HIGH");
     }
+  }
+
+  void dispersion_entry(const std::vector<std::string>& lhs, const std::vector<std::string>& rhs) {
+    if (lhs.size() != 1 || rhs.empty()) fail("expected 'PARAMETER = DISTRIBUTION ...'");
+    if (lhs[0] == "dml_uncertainty") {
+      if (spec.dml_uncertainty_line) fail("dml_uncertainty given twice");
+      spec.dml_uncertainty = list_words(rhs);
+      spec.dml_uncertainty_line = line_no;
+      return;
+    }
+    Dispersion d;
+    d.parameter = lhs[0];
+    d.line = line_no;
+    check_parameter_name(d);
+    if (set_distribution(d, rhs)) check_bounds(d);
     spec.parameters.push_back(d);
   }
-  const auto n = static_cast<Eigen::Index>(spec.parameters.size());
-  spec.correlation = Eigen::MatrixXd::Identity(n, n);
-  const auto index_of = [&](const Pair& p, const std::string& name) {
+
+  void read_line(std::string_view line) {
+    const auto hash = comment_start(line);
+    if (hash != std::string_view::npos) line = line.substr(0, hash);
+    line = trim(line);
+    if (line.empty()) return;
+    if (line.front() == '[') {
+      section_header(line);
+      return;
+    }
+    if (section != "dispersion" && section != "correlation") {
+      if (!other_sections_allowed) fail("entry outside [dispersion] or [correlation]");
+      return;
+    }
+    const auto eq = line.find('=');
+    if (eq == std::string_view::npos) fail("expected 'PARAMETER = DISTRIBUTION ...'");
+    const auto lhs = words(line.substr(0, eq));
+    const auto rhs = words(line.substr(eq + 1));
+    if (section == "correlation") {
+      correlation_entry(lhs, rhs);
+    } else {
+      dispersion_entry(lhs, rhs);
+    }
+  }
+
+  Eigen::Index index_of(const CorrelationPair& p, const std::string& name) const {
+    const auto n = static_cast<Eigen::Index>(spec.parameters.size());
     for (Eigen::Index i = 0; i < n; ++i) {
       if (spec.parameters[static_cast<std::size_t>(i)].parameter == name) return i;
     }
     throw CaseError(path + ":" + std::to_string(p.line) + ": " + name +
                     ": not a parameter of [dispersion]");
-  };
-  std::vector<std::pair<Eigen::Index, Eigen::Index>> seen;
-  for (const Pair& p : pairs) {
-    Eigen::Index i = index_of(p, p.a), j = index_of(p, p.b);
-    if (i > j) std::swap(i, j);
-    if (std::find(seen.begin(), seen.end(), std::make_pair(i, j)) != seen.end()) {
-      throw CaseError(path + ":" + std::to_string(p.line) + ": " + p.a + " " + p.b +
-                      ": correlation given twice");
-    }
-    seen.emplace_back(i, j);
+  }
+
+  void check_not_seed(const CorrelationPair& p, Eigen::Index i, Eigen::Index j) const {
     for (const Eigen::Index k : {i, j}) {
       if (spec.parameters[static_cast<std::size_t>(k)].distribution == Distribution::per_run_seed) {
         throw CaseError(path + ":" + std::to_string(p.line) + ": " +
@@ -305,14 +327,48 @@ DispersionSpec parse_dispersions(const std::string& text, const std::string& pat
                         ": a per_run seed has no correlation");
       }
     }
-    spec.correlation(i, j) = spec.correlation(j, i) = p.rho;
   }
-  const Eigen::LLT<Eigen::MatrixXd> llt(spec.correlation);
-  if (llt.info() != Eigen::Success) {
-    throw CaseError(path + ": [correlation]: the correlation matrix is not positive definite");
+
+  void build_correlation() {
+    const auto n = static_cast<Eigen::Index>(spec.parameters.size());
+    spec.correlation = Eigen::MatrixXd::Identity(n, n);
+    std::vector<std::pair<Eigen::Index, Eigen::Index>> seen;
+    for (const CorrelationPair& p : pairs) {
+      Eigen::Index i = index_of(p, p.a), j = index_of(p, p.b);
+      if (i > j) std::swap(i, j);
+      if (std::find(seen.begin(), seen.end(), std::make_pair(i, j)) != seen.end()) {
+        throw CaseError(path + ":" + std::to_string(p.line) + ": " + p.a + " " + p.b +
+                        ": correlation given twice");
+      }
+      seen.emplace_back(i, j);
+      check_not_seed(p, i, j);
+      spec.correlation(i, j) = spec.correlation(j, i) = p.rho;
+    }
+    const Eigen::LLT<Eigen::MatrixXd> llt(spec.correlation);
+    if (llt.info() != Eigen::Success) {
+      throw CaseError(path + ": [correlation]: the correlation matrix is not positive definite");
+    }
+    spec.cholesky = llt.matrixL();
   }
-  spec.cholesky = llt.matrixL();
-  return spec;
+};
+
+}  // namespace
+
+DispersionSpec parse_dispersions(const std::string& text, const std::string& path,
+                                 bool other_sections_allowed) {
+  DispersionParser parser{path, other_sections_allowed, {}, {}, {}, 0};
+  parser.spec.source = path;
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    const std::string_view line(text.data() + pos, end - pos);
+    pos = end + 1;
+    ++parser.line_no;
+    parser.read_line(line);
+  }
+  parser.build_correlation();
+  return std::move(parser.spec);
 }
 
 DispersionSpec load_dispersions(const std::string& path, bool other_sections_allowed) {
@@ -324,6 +380,53 @@ DispersionSpec load_dispersions(const std::string& path, bool other_sections_all
   return parse_dispersions(ss.str(), path, other_sections_allowed);
 }
 
+namespace {
+
+void resolve_nominal(Dispersion& d, const std::string& source, const std::string& case_path,
+                     const runner::CaseFile& cf) {
+  const auto fail = [&](const std::string& m) {
+    throw CaseError(source + ":" + std::to_string(d.line) + ": " + d.parameter + ": " + m);
+  };
+  std::string section, name, key;
+  split_parameter(d.parameter, section, name, key);
+  const auto value = cf.text(section, key, name);
+  if (!value) {
+    fail("the case " + case_path +
+         " does not give this key, so it has no nominal value (give it in the case or with "
+         "--set, in this unit)");
+  }
+  const runner::KeySchema* schema = runner::find_key(section, key);
+  if (schema && schema->kind == runner::ValueKind::integer &&
+      d.distribution != Distribution::per_run_seed) {
+    fail("an integer key, and a sample is a real number" +
+         std::string(d.parameter == "turbulence.seed"
+                         ? " (turbulence.seed = per_run gives each run its own seed)"
+                         : ""));
+  }
+  std::string text = *value;
+  if (d.component >= 0) {
+    d.list_words = words(text);
+    if (static_cast<std::size_t>(d.component) >= d.list_words.size()) {
+      fail("the case's list \"" + text + "\" has " + std::to_string(d.list_words.size()) +
+           " component(s), numbered from 0");
+    }
+    text = d.list_words[static_cast<std::size_t>(d.component)];
+  }
+  const auto x = runner::parse_number(text);
+  if (!x) {
+    fail("the case's value \"" + text + "\" is not one number" +
+         (d.component < 0 && words(text).size() > 1
+              ? std::string(" (a list: disperse one component, ") + d.parameter + "[0])"
+              : std::string(" (keys that are words or integers cannot be dispersed)")));
+  }
+  d.nominal = *x;
+  if (d.distribution == Distribution::truncnormal && !(d.low <= d.nominal && d.nominal <= d.high)) {
+    fail("the nominal value " + exact_text(d.nominal) + " is outside [LOW, HIGH]");
+  }
+}
+
+}  // namespace
+
 void resolve_nominals(DispersionSpec& spec, const std::string& case_path,
                       const std::vector<runner::Override>& overrides) {
   runner::CaseFile cf = runner::CaseFile::load(case_path);
@@ -334,46 +437,7 @@ void resolve_nominals(DispersionSpec& spec, const std::string& case_path,
   }
   for (Dispersion& d : spec.parameters) {
     if (runner::is_dml_parameter(d.parameter)) continue;  // resolve_dml
-    const auto fail = [&](const std::string& m) {
-      throw CaseError(spec.source + ":" + std::to_string(d.line) + ": " + d.parameter + ": " + m);
-    };
-    std::string section, name, key;
-    split_parameter(d.parameter, section, name, key);
-    const auto value = cf.text(section, key, name);
-    if (!value) {
-      fail("the case " + case_path +
-           " does not give this key, so it has no nominal value (give it in the case or with "
-           "--set, in this unit)");
-    }
-    const runner::KeySchema* schema = runner::find_key(section, key);
-    if (schema && schema->kind == runner::ValueKind::integer &&
-        d.distribution != Distribution::per_run_seed) {
-      fail("an integer key, and a sample is a real number" +
-           std::string(d.parameter == "turbulence.seed"
-                           ? " (turbulence.seed = per_run gives each run its own seed)"
-                           : ""));
-    }
-    std::string text = *value;
-    if (d.component >= 0) {
-      d.list_words = words(text);
-      if (static_cast<std::size_t>(d.component) >= d.list_words.size()) {
-        fail("the case's list \"" + text + "\" has " + std::to_string(d.list_words.size()) +
-             " component(s), numbered from 0");
-      }
-      text = d.list_words[static_cast<std::size_t>(d.component)];
-    }
-    const auto x = runner::parse_number(text);
-    if (!x) {
-      fail("the case's value \"" + text + "\" is not one number" +
-           (d.component < 0 && words(text).size() > 1
-                ? std::string(" (a list: disperse one component, ") + d.parameter + "[0])"
-                : std::string(" (keys that are words or integers cannot be dispersed)")));
-    }
-    d.nominal = *x;
-    if (d.distribution == Distribution::truncnormal &&
-        !(d.low <= d.nominal && d.nominal <= d.high)) {
-      fail("the nominal value " + exact_text(d.nominal) + " is outside [LOW, HIGH]");
-    }
+    resolve_nominal(d, spec.source, case_path, cf);
   }
 }
 
