@@ -64,31 +64,39 @@ std::vector<std::string> default_report_outputs() {
   return {"altitudeMsl_ft", "trueAirspeed_nmi_h", "latitude_deg", "longitude_deg"};
 }
 
-std::string write_report(const std::string& dir, const std::string& title,
-                         const BatchLayout& layout, const std::vector<RunRecord>& runs,
-                         const std::vector<std::string>& outputs) {
+namespace {
+
+template <class ValueOf>
+Series collect(const std::string& name, const std::vector<RunRecord>& runs, ValueOf value_of) {
+  Series s{name, {}};
+  for (const auto& r : runs) {
+    if (!ok(r)) continue;
+    const double v = value_of(r);
+    if (std::isfinite(v)) s.values.push_back(v);
+  }
+  std::sort(s.values.begin(), s.values.end());
+  return s;
+}
+
+std::vector<Series> collect_series(const BatchLayout& layout, const std::vector<RunRecord>& runs,
+                                   const std::vector<std::string>& outputs) {
   std::vector<Series> series;
-  const auto collect = [&](const std::string& name, auto value_of) {
-    Series s{name, {}};
-    for (const auto& r : runs) {
-      if (!ok(r)) continue;
-      const double v = value_of(r);
-      if (std::isfinite(v)) s.values.push_back(v);
-    }
-    std::sort(s.values.begin(), s.values.end());
-    series.push_back(std::move(s));
-  };
   for (std::size_t i = 0; i < layout.input_names.size(); ++i) {
-    collect(layout.input_names[i], [i](const RunRecord& r) { return r.inputs[i]; });
+    series.push_back(
+        collect(layout.input_names[i], runs, [i](const RunRecord& r) { return r.inputs[i]; }));
   }
   for (const auto& name : outputs) {
     const std::size_t i = index_of(layout.output_names, name);
     if (i == layout.output_names.size()) {
       throw std::runtime_error("--report-outputs: \"" + name + "\" is not an output column");
     }
-    collect(name, [i](const RunRecord& r) { return r.outputs[i]; });
+    series.push_back(collect(name, runs, [i](const RunRecord& r) { return r.outputs[i]; }));
   }
-  std::filesystem::create_directories(dir);
+  return series;
+}
+
+// Writes percentiles.csv and returns the same numbers as an HTML table.
+std::string write_percentiles(const std::string& dir, const std::vector<Series>& series) {
   runner::AtomicOutputFile csv(dir + "/percentiles.csv");
   std::string text = "quantity,runs,p1,p50,p99,min,max\n";
   std::string table =
@@ -115,14 +123,11 @@ std::string write_report(const std::string& dir, const std::string& title,
   table += "</table>\n";
   csv.write(text);
   csv.commit();
+  return table;
+}
 
-  harness::PlotScript gp;
-  std::vector<std::string> images;
-  for (const Series& s : series) {
-    if (s.values.empty()) continue;
-    histogram(gp, dir, s);
-    images.push_back("hist_" + file_stem(s.name) + ".png");
-  }
+void footprint(harness::PlotScript& gp, const std::string& dir, const BatchLayout& layout,
+               const std::vector<RunRecord>& runs, std::vector<std::string>& images) {
   const std::size_t lat = index_of(layout.output_names, "latitude_deg");
   const std::size_t lon = index_of(layout.output_names, "longitude_deg");
   if (lat < layout.output_names.size() && lon < layout.output_names.size()) {
@@ -137,8 +142,31 @@ std::string write_report(const std::string& dir, const std::string& title,
           "0.5\n";
     images.push_back("footprint.png");
   }
-  // Envelopes need every run's rows on one time grid: the rows of runs cut short (a [stop]) end
-  // early, so each time index uses the runs that reached it.
+}
+
+// One "t p1 p50 p99" row per time index of column c, over the runs that reached it.
+std::string envelope_rows(const std::vector<RunRecord>& runs, std::size_t width, std::size_t c,
+                          std::size_t rows_max) {
+  std::string rows;
+  for (std::size_t j = 0; j < rows_max; ++j) {
+    std::vector<double> v;
+    double t = 0.0;
+    for (const auto& r : runs) {
+      if (r.trajectory.size() / width <= j) continue;
+      t = r.trajectory[j * width];
+      v.push_back(r.trajectory[j * width + c]);
+    }
+    std::sort(v.begin(), v.end());
+    rows += exact_text(t) + " " + exact_text(percentile(v, 1)) + " " +
+            exact_text(percentile(v, 50)) + " " + exact_text(percentile(v, 99)) + "\n";
+  }
+  return rows;
+}
+
+// Envelopes need every run's rows on one time grid: the rows of runs cut short (a [stop]) end
+// early, so each time index uses the runs that reached it.
+void envelopes(harness::PlotScript& gp, const std::string& dir, const BatchLayout& layout,
+               const std::vector<RunRecord>& runs, std::vector<std::string>& images) {
   const std::size_t width = layout.output_names.size();
   for (const char* name : {"altitudeMsl_ft", "trueAirspeed_nmi_h"}) {
     const std::size_t c = index_of(layout.output_names, name);
@@ -146,19 +174,7 @@ std::string write_report(const std::string& dir, const std::string& title,
     std::size_t rows_max = 0;
     for (const auto& r : runs) rows_max = std::max(rows_max, r.trajectory.size() / width);
     if (rows_max == 0) break;
-    std::string rows;
-    for (std::size_t j = 0; j < rows_max; ++j) {
-      std::vector<double> v;
-      double t = 0.0;
-      for (const auto& r : runs) {
-        if (r.trajectory.size() / width <= j) continue;
-        t = r.trajectory[j * width];
-        v.push_back(r.trajectory[j * width + c]);
-      }
-      std::sort(v.begin(), v.end());
-      rows += exact_text(t) + " " + exact_text(percentile(v, 1)) + " " +
-              exact_text(percentile(v, 50)) + " " + exact_text(percentile(v, 99)) + "\n";
-    }
+    const std::string rows = envelope_rows(runs, width, c, rows_max);
     const std::string block = "env_" + file_stem(name);
     gp.datablock(block, rows);
     gp.begin_png(dir + "/envelope_" + file_stem(name) + ".png", 720, 400);
@@ -170,10 +186,11 @@ std::string write_report(const std::string& dir, const std::string& title,
               block + " using 1:3 with lines lw 2 title 'median'\n";
     images.push_back("envelope_" + file_stem(name) + ".png");
   }
-  std::string note;
-  const harness::Gnuplot gnuplot;
-  if (!gnuplot.render(gp, &note)) images.clear();
+}
 
+void write_page(const std::string& dir, const std::string& title,
+                const std::vector<RunRecord>& runs, const std::string& table,
+                const std::string& note, const std::vector<std::string>& images) {
   std::size_t n_ok = 0;
   for (const auto& r : runs) n_ok += ok(r) ? 1 : 0;
   std::string html = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" +
@@ -189,6 +206,31 @@ std::string write_report(const std::string& dir, const std::string& title,
   runner::AtomicOutputFile page(dir + "/index.html");
   page.write(html);
   page.commit();
+}
+
+}  // namespace
+
+std::string write_report(const std::string& dir, const std::string& title,
+                         const BatchLayout& layout, const std::vector<RunRecord>& runs,
+                         const std::vector<std::string>& outputs) {
+  const std::vector<Series> series = collect_series(layout, runs, outputs);
+  std::filesystem::create_directories(dir);
+  const std::string table = write_percentiles(dir, series);
+
+  harness::PlotScript gp;
+  std::vector<std::string> images;
+  for (const Series& s : series) {
+    if (s.values.empty()) continue;
+    histogram(gp, dir, s);
+    images.push_back("hist_" + file_stem(s.name) + ".png");
+  }
+  footprint(gp, dir, layout, runs, images);
+  envelopes(gp, dir, layout, runs, images);
+  std::string note;
+  const harness::Gnuplot gnuplot;
+  if (!gnuplot.render(gp, &note)) images.clear();
+
+  write_page(dir, title, runs, table, note, images);
   return note;
 }
 
