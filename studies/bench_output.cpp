@@ -213,13 +213,10 @@ struct Extent {
   bool any() const { return hi > 0.0; }
 };
 
-}  // namespace
-
-bool add_work_precision_plot(PlotScript& script, const std::string& png_path,
-                             const std::string& case_id, const std::vector<BenchRecord>& records) {
+// The solvers that finished a run of the case, in order of first appearance.
+std::vector<std::string> solvers_of(const std::string& case_id,
+                                    const std::vector<BenchRecord>& records, bool& have_reference) {
   std::vector<std::string> solvers;
-  std::string reference;
-  bool have_reference = false;
   for (const auto& r : records) {
     if (r.case_id != case_id || !r.ok) continue;
     if (std::isfinite(r.max_altitude_error_reference_ft)) have_reference = true;
@@ -227,84 +224,127 @@ bool add_work_precision_plot(PlotScript& script, const std::string& png_path,
       solvers.push_back(r.solver);
     }
   }
-  if (solvers.empty()) return false;
-  // The error is against the reference run when there is one (a tolerance sweep), otherwise
-  // against the tightest run of the bench. A log axis cannot show zero, so zero is not drawn.
-  const auto error_of = [&](const BenchRecord& r) {
-    const double e =
-        have_reference ? r.max_altitude_error_reference_ft : r.max_altitude_diff_tightest_ft;
-    return e > 0.0 && std::isfinite(e) ? e : std::nan("");
-  };
+  return solvers;
+}
+
+std::string reference_of(const std::string& case_id, const std::vector<BenchRecord>& records,
+                         bool have_reference) {
+  std::string reference;
   for (const auto& r : records) {
     if (r.case_id == case_id && r.ok) {
       reference = have_reference ? r.reference_run : r.tightest_run;
       if (!reference.empty()) break;
     }
   }
-  Extent wall, rhs, err, key_r;
-  key_r.add(1.0);  // the r = 1 line is always in view
-  std::string rtols, plot_err_wall, plot_err_rhs, plot_r;
-  for (std::size_t s = 0; s < solvers.size(); ++s) {
-    std::vector<const BenchRecord*> mine;
-    for (const auto& r : records) {
-      if (r.case_id == case_id && r.ok && r.solver == solvers[s]) mine.push_back(&r);
-    }
-    // Loosest tolerance first, so each line runs from cheap and coarse to dear and fine.
-    std::sort(mine.begin(), mine.end(),
-              [](const auto* a, const auto* b) { return a->rtol > b->rtol; });
-    std::string rows;
-    for (const auto* r : mine) {
-      const double e = error_of(*r);
-      wall.add(r->wall_min_s);
-      rhs.add(static_cast<double>(r->stats.rhs_evals));
-      err.add(e);
-      key_r.add(r->max_key_r);
-      // wall, rhs, error, r, and the tolerance's exponent as the point's label
-      rows += exact(r->wall_min_s, "NaN") + " " + std::to_string(r->stats.rhs_evals) + " " +
-              exact(e, "NaN") + " " +
-              exact(r->max_key_r > 0.0 ? r->max_key_r : std::nan(""), "NaN") + " " +
-              fmt("%.0f", std::log10(r->rtol)) + "\n";
-      const std::string tol = fmt("%.0e", r->rtol);
-      if (rtols.find(tol) == std::string::npos) rtols += (rtols.empty() ? "" : ", ") + tol;
-    }
-    const std::string block = std::string("s").append(std::to_string(s));
-    script.datablock(block, rows);
-    const std::string style =
-        std::string(" ").append(line_style(static_cast<int>(s))) + " title " + gp_quote(solvers[s]);
-    const auto sep = [](const std::string& p) { return p.empty() ? "$" : ", $"; };
-    // Each point carries its tolerance: "-8" for rtol = 1e-8, next to the marker.
-    const std::string labels = " with labels offset char 0.9,0.5 font ',8' notitle";
-    plot_err_wall += sep(plot_err_wall) + block + " using 1:3" + style + ", $" + block +
-                     " using 1:3:(stringcolumn(5))" + labels;
-    plot_err_rhs += sep(plot_err_rhs) + block + " using 2:3" + style + ", $" + block +
-                    " using 2:3:(stringcolumn(5))" + labels;
-    plot_r += sep(plot_r) + block + " using 1:4" + style;
+  return reference;
+}
+
+// The error is against the reference run when there is one (a tolerance sweep), otherwise
+// against the tightest run of the bench. A log axis cannot show zero, so zero is not drawn.
+double plotted_error(const BenchRecord& r, bool have_reference) {
+  const double e =
+      have_reference ? r.max_altitude_error_reference_ft : r.max_altitude_diff_tightest_ft;
+  return e > 0.0 && std::isfinite(e) ? e : std::nan("");
+}
+
+// Loosest tolerance first, so each line runs from cheap and coarse to dear and fine.
+std::vector<const BenchRecord*> solver_runs(const std::string& case_id, const std::string& solver,
+                                            const std::vector<BenchRecord>& records) {
+  std::vector<const BenchRecord*> mine;
+  for (const auto& r : records) {
+    if (r.case_id == case_id && r.ok && r.solver == solver) mine.push_back(&r);
   }
-  const int panels = err.any() ? 3 : 1;
+  std::sort(mine.begin(), mine.end(),
+            [](const auto* a, const auto* b) { return a->rtol > b->rtol; });
+  return mine;
+}
+
+struct WorkPrecisionPlot {
+  Extent wall, rhs, err, key_r;
+  std::string rtols, plot_err_wall, plot_err_rhs, plot_r;
+};
+
+std::string solver_rows(const std::vector<const BenchRecord*>& mine, bool have_reference,
+                        WorkPrecisionPlot& w) {
+  std::string rows;
+  for (const auto* r : mine) {
+    const double e = plotted_error(*r, have_reference);
+    w.wall.add(r->wall_min_s);
+    w.rhs.add(static_cast<double>(r->stats.rhs_evals));
+    w.err.add(e);
+    w.key_r.add(r->max_key_r);
+    // wall, rhs, error, r, and the tolerance's exponent as the point's label
+    rows += exact(r->wall_min_s, "NaN") + " " + std::to_string(r->stats.rhs_evals) + " " +
+            exact(e, "NaN") + " " + exact(r->max_key_r > 0.0 ? r->max_key_r : std::nan(""), "NaN") +
+            " " + fmt("%.0f", std::log10(r->rtol)) + "\n";
+    const std::string tol = fmt("%.0e", r->rtol);
+    if (w.rtols.find(tol) == std::string::npos) w.rtols += (w.rtols.empty() ? "" : ", ") + tol;
+  }
+  return rows;
+}
+
+void add_solver_plots(const std::string& block, const std::string& solver, std::size_t s,
+                      WorkPrecisionPlot& w) {
+  const std::string style =
+      std::string(" ").append(line_style(static_cast<int>(s))) + " title " + gp_quote(solver);
+  const auto sep = [](const std::string& p) { return p.empty() ? "$" : ", $"; };
+  // Each point carries its tolerance: "-8" for rtol = 1e-8, next to the marker.
+  const std::string labels = " with labels offset char 0.9,0.5 font ',8' notitle";
+  w.plot_err_wall += sep(w.plot_err_wall) + block + " using 1:3" + style + ", $" + block +
+                     " using 1:3:(stringcolumn(5))" + labels;
+  w.plot_err_rhs += sep(w.plot_err_rhs) + block + " using 2:3" + style + ", $" + block +
+                    " using 2:3:(stringcolumn(5))" + labels;
+  w.plot_r += sep(w.plot_r) + block + " using 1:4" + style;
+}
+
+void write_work_precision_script(PlotScript& script, const std::string& png_path,
+                                 const std::string& case_id, const std::string& reference,
+                                 const WorkPrecisionPlot& w) {
+  const int panels = w.err.any() ? 3 : 1;
   script.begin_png(png_path, 620 * panels, 560);
   script << "set datafile missing 'NaN'\nset multiplot layout 1," << std::to_string(panels)
          << " title "
-         << gp_quote(case_id + ": work-precision, rtol = atol in {" + rtols +
+         << gp_quote(case_id + ": work-precision, rtol = atol in {" + w.rtols +
                      "} (point labels: log10 rtol); error against " + reference)
          << "\nset logscale xy\nset grid\nset format y '1e%T'\nset format x '%g'\n"
          << "set key inside top right opaque box\n";
-  if (err.any()) {
+  if (w.err.any()) {
     const std::string ylabel = "max |altitude - " + reference + "| [ft]";
-    script << "set xrange " << log_range(wall.lo, wall.hi) << "\nset yrange "
-           << log_range(err.lo, err.hi)
+    script << "set xrange " << log_range(w.wall.lo, w.wall.hi) << "\nset yrange "
+           << log_range(w.err.lo, w.err.hi)
            << "\nset xlabel 'wall time of the run [s] (min of repeats)'"
-           << "\nset ylabel " << gp_quote(ylabel) << "\nplot " << plot_err_wall << "\n"
-           << "set xrange " << log_range(rhs.lo, rhs.hi)
-           << "\nset xlabel 'right-hand-side evaluations'\nplot " << plot_err_rhs << "\n";
+           << "\nset ylabel " << gp_quote(ylabel) << "\nplot " << w.plot_err_wall << "\n"
+           << "set xrange " << log_range(w.rhs.lo, w.rhs.hi)
+           << "\nset xlabel 'right-hand-side evaluations'\nplot " << w.plot_err_rhs << "\n";
   }
   // r against NASA's participants: flat when the model, not the integrator, sets it; its axis
   // still spans the data and the r = 1 envelope line.
-  script << "set xrange " << log_range(wall.lo, wall.hi) << "\nset yrange "
-         << log_range(key_r.lo, key_r.hi)
+  script << "set xrange " << log_range(w.wall.lo, w.wall.hi) << "\nset yrange "
+         << log_range(w.key_r.lo, w.key_r.hi)
          << "\nset xlabel 'wall time of the run [s] (min of repeats)'\n"
          << "set ylabel 'max key r (participant envelope: r = 1)'\nset format y '%g'\n"
-         << "plot " << plot_r << ", 1 with lines dt 2 lw 2 lc 'black' title 'r = 1'\n"
+         << "plot " << w.plot_r << ", 1 with lines dt 2 lw 2 lc 'black' title 'r = 1'\n"
          << "unset multiplot\n";
+}
+
+}  // namespace
+
+bool add_work_precision_plot(PlotScript& script, const std::string& png_path,
+                             const std::string& case_id, const std::vector<BenchRecord>& records) {
+  bool have_reference = false;
+  const std::vector<std::string> solvers = solvers_of(case_id, records, have_reference);
+  if (solvers.empty()) return false;
+  const std::string reference = reference_of(case_id, records, have_reference);
+  WorkPrecisionPlot w;
+  w.key_r.add(1.0);  // the r = 1 line is always in view
+  for (std::size_t s = 0; s < solvers.size(); ++s) {
+    const std::string rows =
+        solver_rows(solver_runs(case_id, solvers[s], records), have_reference, w);
+    const std::string block = std::string("s").append(std::to_string(s));
+    script.datablock(block, rows);
+    add_solver_plots(block, solvers[s], s, w);
+  }
+  write_work_precision_script(script, png_path, case_id, reference, w);
   return true;
 }
 
