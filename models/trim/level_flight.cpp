@@ -142,6 +142,60 @@ TrimEvaluation evaluate_trim(const eom::Environment& env, const models::F16& f16
   return out;
 }
 
+namespace {
+
+// A table or a limit the unknown drives has clamped: it no longer moves the residual.
+void check_unknowns_move(const TrimEvaluation& e, const Eigen::Vector3d& x) {
+  for (int j = 0; j < kUnknowns; ++j) {
+    if (e.jacobian.col(j).cwiseAbs().maxCoeff() == 0.0) {
+      throw TrimError(std::string("trim: ") + unknown_name(j) + " saturated at " +
+                      describe(j, x[j]) + ": it no longer changes the accelerations " +
+                      "(a control limit or a model table's end); no trim exists here");
+    }
+  }
+}
+
+void clamp_to_limits(const Eigen::Vector3d& x, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                     Eigen::Vector3d& next) {
+  for (int j = 0; j < kUnknowns; ++j) {
+    const bool over = next[j] > hi[j], under = next[j] < lo[j];
+    if (!over && !under) continue;
+    const double bound = over ? hi[j] : lo[j];
+    if (x[j] == bound) {
+      throw TrimError(std::string("trim: ") + unknown_name(j) + " saturated: trim needs " +
+                      describe(j, next[j]) + ", beyond its limit " + describe(j, bound) +
+                      "; no trim exists here");
+    }
+    next[j] = bound;
+  }
+}
+
+void add_trim_controls(const eom::Environment& env, const models::F16& f16,
+                       std::span<const double> parameters, const eom::InitialCondition& ic,
+                       const Eigen::Vector3d& x, const models::Perturbations& perturbations,
+                       LevelFlightTrim& t) {
+  // The controls and thrust at the trim point, through the same models (double path).
+  eom::InitialCondition ict = ic;
+  ict.euler_rad[1] = x[0];
+  TrimView view(f16);
+  view.stick_ = AD(x[1]);
+  view.throttle_ = AD(x[2]);
+  const std::vector<double> y = eom::initial_state(ict, view);
+  std::vector<double> yd(y.size());
+  const models::VehicleRunState run =
+      view.make_run_state(std::vector<double>(parameters.begin(), parameters.end()), perturbations);
+  eom::Snapshot<double> s;
+  eom::derivatives<double>(env, view, run, 0.0, y, yd, s);
+  const models::F16Controls<double> u = f16.controls(s.condition, x[1], x[2], true);
+  t.elevator_deg = u.elevator_deg;
+  t.aileron_deg = u.aileron_deg;
+  t.rudder_deg = u.rudder_deg;
+  t.power_lever_pct = u.power_lever_pct;
+  t.thrust_N = s.loads.propulsive_force_N.x();
+}
+
+}  // namespace
+
 LevelFlightTrim trim_level_flight(const eom::Environment& env, const models::F16& f16,
                                   std::span<const double> parameters,
                                   const eom::InitialCondition& ic, const TrimOptions& o,
@@ -168,29 +222,12 @@ LevelFlightTrim trim_level_flight(const eom::Environment& env, const models::F16
       throw TrimError(fmt("trim: no convergence in %.0f Newton iterations (max residual %.3e)",
                           o.max_iterations, e.residual.cwiseAbs().maxCoeff()));
     }
-    // A table or a limit the unknown drives has clamped: it no longer moves the residual.
-    for (int j = 0; j < kUnknowns; ++j) {
-      if (e.jacobian.col(j).cwiseAbs().maxCoeff() == 0.0) {
-        throw TrimError(std::string("trim: ") + unknown_name(j) + " saturated at " +
-                        describe(j, x[j]) + ": it no longer changes the accelerations " +
-                        "(a control limit or a model table's end); no trim exists here");
-      }
-    }
+    check_unknowns_move(e, x);
     const Eigen::FullPivLU<Eigen::Matrix3d> lu(e.jacobian);
     if (!lu.isInvertible()) throw TrimError("trim: singular Jacobian; no trim exists here");
     const Eigen::Vector3d dx = lu.solve(-e.residual);
     Eigen::Vector3d next = x + dx;
-    for (int j = 0; j < kUnknowns; ++j) {
-      const bool over = next[j] > hi[j], under = next[j] < lo[j];
-      if (!over && !under) continue;
-      const double bound = over ? hi[j] : lo[j];
-      if (x[j] == bound) {
-        throw TrimError(std::string("trim: ") + unknown_name(j) + " saturated: trim needs " +
-                        describe(j, next[j]) + ", beyond its limit " + describe(j, bound) +
-                        "; no trim exists here");
-      }
-      next[j] = bound;
-    }
+    clamp_to_limits(x, lo, hi, next);
     // Halve the step while it makes the residual worse; the tables are piecewise linear, so a
     // full step almost always succeeds.
     TrimEvaluation en = eval(next);
@@ -213,24 +250,7 @@ LevelFlightTrim trim_level_flight(const eom::Environment& env, const models::F16
   t.true_airspeed_m_s = e.true_airspeed_m_s;
   t.mach = e.mach;
 
-  // The controls and thrust at the trim point, through the same models (double path).
-  eom::InitialCondition ict = ic;
-  ict.euler_rad[1] = x[0];
-  TrimView view(f16);
-  view.stick_ = AD(x[1]);
-  view.throttle_ = AD(x[2]);
-  const std::vector<double> y = eom::initial_state(ict, view);
-  std::vector<double> yd(y.size());
-  const models::VehicleRunState run =
-      view.make_run_state(std::vector<double>(parameters.begin(), parameters.end()), perturbations);
-  eom::Snapshot<double> s;
-  eom::derivatives<double>(env, view, run, 0.0, y, yd, s);
-  const models::F16Controls<double> u = f16.controls(s.condition, x[1], x[2], true);
-  t.elevator_deg = u.elevator_deg;
-  t.aileron_deg = u.aileron_deg;
-  t.rudder_deg = u.rudder_deg;
-  t.power_lever_pct = u.power_lever_pct;
-  t.thrust_N = s.loads.propulsive_force_N.x();
+  add_trim_controls(env, f16, parameters, ic, x, perturbations, t);
   return t;
 }
 
