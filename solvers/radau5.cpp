@@ -263,14 +263,7 @@ class Radau5Integrator final : public Integrator {
       }
       const NewtonResult newton = solve_stages(h);
       if (!newton.converged) {
-        ++stats_.newton_conv_fails;
-        if (!jacobian_fresh_) {
-          need_jacobian_ = true;
-          if (fixed) continue;  // a stale Jacobian earns one retry before giving up
-        }
-        if (fixed) throw_fixed_newton_failure(h);
-        h_ = h * newton.step_factor;
-        last_rejected_ = true;
+        after_newton_failure(h, newton, fixed);
         continue;
       }
       if (fixed) {
@@ -282,6 +275,18 @@ class Radau5Integrator final : public Integrator {
 
       if (accept_or_shrink(h, newton)) return;
     }
+  }
+
+  // Sets up the retry of a step whose Newton iteration did not converge.
+  void after_newton_failure(double h, const NewtonResult& newton, bool fixed) {
+    ++stats_.newton_conv_fails;
+    if (!jacobian_fresh_) {
+      need_jacobian_ = true;
+      if (fixed) return;  // a stale Jacobian earns one retry before giving up
+    }
+    if (fixed) throw_fixed_newton_failure(h);
+    h_ = h * newton.step_factor;
+    last_rejected_ = true;
   }
 
   // The adaptive step's error test: accepts the step and sets the next size (true), or rejects
