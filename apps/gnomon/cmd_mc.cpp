@@ -305,6 +305,28 @@ int run_as_worker(const MpiSession& mpi, const BatchInput& input,
 }
 #endif
 
+std::vector<std::uint64_t> missing_runs(const std::vector<bool>& have, std::uint64_t runs) {
+  std::vector<std::uint64_t> todo;
+  for (std::uint64_t k = 0; k < runs; ++k) {
+    if (!have[k]) todo.push_back(k);
+  }
+  return todo;
+}
+
+void print_summary(const MpiSession& mpi, const std::string& id, std::uint64_t runs,
+                   std::size_t computed, std::size_t resumed, std::size_t failed, double wall,
+                   unsigned threads, const std::string& out, const std::string& csv_path,
+                   std::size_t exported) {
+  std::printf(
+      "%s: %llu runs (%zu computed, %zu from the journal), %zu failed; %.3f s, %.0f runs/s on %u "
+      "threads",
+      id.c_str(), static_cast<unsigned long long>(runs), computed, resumed, failed, wall,
+      wall > 0 ? static_cast<double>(computed) / wall : 0.0, threads);
+  if (mpi.active()) std::printf(" and %d more MPI ranks", mpi.size() - 1);
+  std::printf("\n  wrote %s and %s\n", out.c_str(), csv_path.c_str());
+  if (exported) std::printf("  wrote %zu run exports\n", exported);
+}
+
 }  // namespace
 
 int cmd_mc(const std::vector<std::string>& args) {
@@ -402,10 +424,7 @@ int cmd_mc(const std::vector<std::string>& args) {
   std::optional<montecarlo::Journal>& journal = started.journal;
   const std::size_t resumed = started.resumed;
   mpi.broadcast(0);
-  std::vector<std::uint64_t> todo;
-  for (std::uint64_t k = 0; k < runs; ++k) {
-    if (!have[k]) todo.push_back(k);
-  }
+  const std::vector<std::uint64_t> todo = missing_runs(have, runs);
   const double wall =
       run_todo(mpi, input, layout, options, todo, *journal, journal_path, !vm.count("quiet"));
   journal.reset();
@@ -432,14 +451,8 @@ int cmd_mc(const std::vector<std::string>& args) {
   }
   const std::size_t failed = counts.failed;
   if (!vm.count("quiet")) {
-    std::printf(
-        "%s: %llu runs (%zu computed, %zu from the journal), %zu failed; %.3f s, %.0f runs/s on %u "
-        "threads",
-        nominal.id.c_str(), static_cast<unsigned long long>(runs), todo.size(), resumed, failed,
-        wall, wall > 0 ? static_cast<double>(todo.size()) / wall : 0.0, threads);
-    if (mpi.active()) std::printf(" and %d more MPI ranks", mpi.size() - 1);
-    std::printf("\n  wrote %s and %s\n", out.c_str(), csv_path.c_str());
-    if (counts.exported) std::printf("  wrote %zu run exports\n", counts.exported);
+    print_summary(mpi, nominal.id, runs, todo.size(), resumed, failed, wall, threads, out, csv_path,
+                  counts.exported);
   }
   return mpi.broadcast(failed ? 1 : 0);
 }
