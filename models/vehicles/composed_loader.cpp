@@ -37,13 +37,26 @@ class ComposedLoader {
   void load_parameters();
   void load_states();
   void load_models();
+  ComposedVehicle::BoundModel load_model(const SpecModel& sm) const;
+  ComposedVehicle::Feed wire_input(std::size_t slot, const SpecModel& sm, const SpecWire& w,
+                                   std::set<std::size_t>& fed);
+  void wire_unfed(std::size_t slot, const SpecModel& sm, std::size_t k);
   void wire_model(std::size_t slot, const SpecModel& sm);
   void order_models();
+  std::vector<std::size_t> dependency_order() const;
+  [[noreturn]] void report_cycle(std::size_t reader, std::size_t source, const BoundSource& wire,
+                                 const std::vector<std::size_t>& stack) const;
+  void classify_model(std::size_t m);
   void evaluate_at_load();
   void bind_quantities();
+  void bind_by_standard_name(const QuantityInfo& info, BoundSource& slot, int& line);
   void bind_states();
   void bind_mass();
   void load_events();
+  void load_trigger(const SpecEvent& se, ComposedVehicle::Event& e);
+  void load_follower(const SpecEvent& se, std::size_t slot_of_se,
+                     const std::map<std::string, std::size_t>& slot);
+  ComposedVehicle::Change load_change(const SpecWire& s);
   void load_columns();
   void load_linear_inputs();
   void report_unused();
@@ -51,6 +64,11 @@ class ComposedLoader {
     if (s.kind == Kind::model) used_.insert({s.model, s.index});
   }
   std::set<std::size_t> reached_models(const BoundSource& s) const;
+  static bool is_air_data(FlightSignal signal) {
+    const auto& all = flight_signals();
+    return std::any_of(all.begin(), all.end(),
+                       [&](const auto& s) { return s.signal == signal && s.air_data; });
+  }
   bool reaches(const BoundSource& s, const std::function<bool(const BoundSource&)>& pred) const;
 
   ComposedVehicle& v_;
@@ -210,6 +228,30 @@ void ComposedLoader::load_states() {
   }
 }
 
+ComposedVehicle::BoundModel ComposedLoader::load_model(const SpecModel& sm) const {
+  std::optional<dml::Model> m;
+  try {
+    m.emplace(dml::Model::load(sm.path));
+  } catch (const std::runtime_error& e) {
+    fail(sm.line, "model " + sm.name + ": " + e.what());
+  }
+  ComposedVehicle::BoundModel bm{sm.name, sm.line, std::move(*m), {},    {},    {},
+                                 {},      {},      false,         false, false, {}};
+  bm.start = bm.model.initial_values<double>();
+  for (const SpecOverride& o : sm.overrides) {
+    const auto var = find_variable(bm.model, o.variable);
+    if (!var) fail(o.line, sm.path + " has no variable \"" + o.variable + "\"");
+    if (!bm.model.variables()[*var].is_input) {
+      fail(o.line, "\"" + o.variable + "\" is computed by " + sm.path + ", not a constant");
+    }
+    bm.start[*var] = o.value;
+  }
+  for (std::size_t k = 0; k < bm.model.variables().size(); ++k) {
+    if (!bm.model.variables()[k].is_input) bm.computed.push_back(k);
+  }
+  return bm;
+}
+
 void ComposedLoader::load_models() {
   if (spec_.models.empty()) fail(1, "the vehicle has no [model NAME] section");
   for (std::size_t i = 0; i < spec_.models.size(); ++i) {
@@ -221,90 +263,79 @@ void ComposedLoader::load_models() {
     if (sm.name == "parameter" || sm.name == "state") {
       fail(sm.line, "a model may not be called \"" + sm.name + "\"");
     }
-    std::optional<dml::Model> m;
-    try {
-      m.emplace(dml::Model::load(sm.path));
-    } catch (const std::runtime_error& e) {
-      fail(sm.line, "model " + sm.name + ": " + e.what());
-    }
-    ComposedVehicle::BoundModel bm{sm.name, sm.line, std::move(*m), {},    {},    {},
-                                   {},      {},      false,         false, false, {}};
-    bm.start = bm.model.initial_values<double>();
-    for (const SpecOverride& o : sm.overrides) {
-      const auto var = find_variable(bm.model, o.variable);
-      if (!var) fail(o.line, sm.path + " has no variable \"" + o.variable + "\"");
-      if (!bm.model.variables()[*var].is_input) {
-        fail(o.line, "\"" + o.variable + "\" is computed by " + sm.path + ", not a constant");
-      }
-      bm.start[*var] = o.value;
-    }
-    for (std::size_t k = 0; k < bm.model.variables().size(); ++k) {
-      if (!bm.model.variables()[k].is_input) bm.computed.push_back(k);
-    }
-    v_.models_.push_back(std::move(bm));
+    v_.models_.push_back(load_model(sm));
   }
   for (std::size_t i = 0; i < spec_.models.size(); ++i) wire_model(i, spec_.models[i]);
 }
 
-void ComposedLoader::wire_model(std::size_t slot, const SpecModel& sm) {
+ComposedVehicle::Feed ComposedLoader::wire_input(std::size_t slot, const SpecModel& sm,
+                                                 const SpecWire& w, std::set<std::size_t>& fed) {
+  const auto& bm = v_.models_[slot];
+  const auto var = find_variable(bm.model, w.target);
+  if (!var) fail(w.line, sm.path + " has no variable \"" + w.target + "\"");
+  const dml::VariableInfo& info = bm.model.variables()[*var];
+  if (!info.is_input) {
+    fail(w.line, "\"" + w.target + "\" is computed by " + sm.path + "; only an input can be fed");
+  }
+  if (!fed.insert(*var).second) fail(w.line, "\"" + w.target + "\" is fed twice");
+  BoundSource src = resolve(w.source, w.line);
+  if (src.kind == Kind::model && src.model == slot) {
+    fail(w.line, "algebraic loop: " + sm.name + "." + w.target + " <- " + w.source);
+  }
+  const DmlUnit u = unit_of(info.units, w.line, sm.name + "." + w.target);
+  check_dimension(src, u.dimension, w.line, sm.name + "." + w.target + " (" + info.units + ")");
+  if (info.is_state && src.kind != Kind::state) {
+    fail(w.line, sm.name + "." + w.target + " is a DAVE-ML <isState/>: feed it from state.NAME");
+  }
+  warn_dimensionless(src, info.units, w.line, sm.name + "." + w.target);
+  mark_used(src);
+  return ComposedVehicle::Feed{*var, u.si_factor, src};
+}
+
+void ComposedLoader::wire_unfed(std::size_t slot, const SpecModel& sm, std::size_t k) {
   auto& bm = v_.models_[slot];
-  const auto& vars = bm.model.variables();
+  const dml::VariableInfo& info = bm.model.variables()[k];
+  const std::string what = sm.name + "." + info.var_id + " (" + info.name + ")";
+  if (const auto sig = find_flight_signal(info.name)) {
+    const DmlUnit u = unit_of(info.units, sm.line, what);
+    BoundSource src;
+    src.kind = Kind::signal;
+    src.signal = sig->signal;
+    src.dimension = sig->dimension;
+    src.text = std::string(sig->name);
+    check_dimension(src, u.dimension, sm.line, what + " (" + info.units + ")");
+    bm.feeds.push_back(ComposedVehicle::Feed{k, u.si_factor, src});
+    return;
+  }
+  if (info.is_state) {
+    fail(sm.line, what + " is a DAVE-ML <isState/> that no state feeds (add input." + info.var_id +
+                      " = state.NAME)");
+  }
+  if (info.declared_input && info.is_std_aiaa) {
+    fail(sm.line, what +
+                      " is a standard AIAA input that is not a flight-condition signal "
+                      "Gnomon provides and nothing feeds (add input." +
+                      info.var_id + " = SOURCE)");
+  }
+  const bool overridden =
+      std::any_of(sm.overrides.begin(), sm.overrides.end(),
+                  [&](const SpecOverride& o) { return find_variable(bm.model, o.variable) == k; });
+  if (info.declared_input && !overridden) {
+    std::ostringstream ss;
+    ss << "unconnected input " << what << " keeps its initial value " << bm.start[k];
+    warn(sm.line, ss.str());
+  }
+}
+
+void ComposedLoader::wire_model(std::size_t slot, const SpecModel& sm) {
   std::set<std::size_t> fed;
-  for (const SpecWire& w : sm.inputs) {
-    const auto var = find_variable(bm.model, w.target);
-    if (!var) fail(w.line, sm.path + " has no variable \"" + w.target + "\"");
-    const dml::VariableInfo& info = vars[*var];
-    if (!info.is_input) {
-      fail(w.line, "\"" + w.target + "\" is computed by " + sm.path + "; only an input can be fed");
-    }
-    if (!fed.insert(*var).second) fail(w.line, "\"" + w.target + "\" is fed twice");
-    BoundSource src = resolve(w.source, w.line);
-    if (src.kind == Kind::model && src.model == slot) {
-      fail(w.line, "algebraic loop: " + sm.name + "." + w.target + " <- " + w.source);
-    }
-    const DmlUnit u = unit_of(info.units, w.line, sm.name + "." + w.target);
-    check_dimension(src, u.dimension, w.line, sm.name + "." + w.target + " (" + info.units + ")");
-    if (info.is_state && src.kind != Kind::state) {
-      fail(w.line, sm.name + "." + w.target + " is a DAVE-ML <isState/>: feed it from state.NAME");
-    }
-    warn_dimensionless(src, info.units, w.line, sm.name + "." + w.target);
-    mark_used(src);
-    bm.feeds.push_back(ComposedVehicle::Feed{*var, u.si_factor, src});
+  for (const SpecWire& w : sm.inputs)
+    v_.models_[slot].feeds.push_back(wire_input(slot, sm, w, fed));
+  const std::size_t n = v_.models_[slot].model.variables().size();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (v_.models_[slot].model.variables()[k].is_input && !fed.count(k)) wire_unfed(slot, sm, k);
   }
-  for (std::size_t k = 0; k < vars.size(); ++k) {
-    const dml::VariableInfo& info = vars[k];
-    if (!info.is_input || fed.count(k)) continue;
-    const std::string what = sm.name + "." + info.var_id + " (" + info.name + ")";
-    if (const auto sig = find_flight_signal(info.name)) {
-      const DmlUnit u = unit_of(info.units, sm.line, what);
-      BoundSource src;
-      src.kind = Kind::signal;
-      src.signal = sig->signal;
-      src.dimension = sig->dimension;
-      src.text = std::string(sig->name);
-      check_dimension(src, u.dimension, sm.line, what + " (" + info.units + ")");
-      bm.feeds.push_back(ComposedVehicle::Feed{k, u.si_factor, src});
-      continue;
-    }
-    if (info.is_state) {
-      fail(sm.line, what + " is a DAVE-ML <isState/> that no state feeds (add input." +
-                        info.var_id + " = state.NAME)");
-    }
-    if (info.declared_input && info.is_std_aiaa) {
-      fail(sm.line, what +
-                        " is a standard AIAA input that is not a flight-condition signal "
-                        "Gnomon provides and nothing feeds (add input." +
-                        info.var_id + " = SOURCE)");
-    }
-    const bool overridden = std::any_of(
-        sm.overrides.begin(), sm.overrides.end(),
-        [&](const SpecOverride& o) { return find_variable(bm.model, o.variable) == k; });
-    if (info.declared_input && !overridden) {
-      std::ostringstream ss;
-      ss << "unconnected input " << what << " keeps its initial value " << bm.start[k];
-      warn(sm.line, ss.str());
-    }
-  }
+  auto& bm = v_.models_[slot];
   if (!sm.active_while.source.empty()) {
     bm.active_while = resolve(sm.active_while.source, sm.active_while.line);
     if (bm.active_while.kind != Kind::state && bm.active_while.kind != Kind::parameter) {
@@ -313,7 +344,22 @@ void ComposedLoader::wire_model(std::size_t slot, const SpecModel& sm) {
   }
 }
 
-void ComposedLoader::order_models() {
+void ComposedLoader::report_cycle(std::size_t reader, std::size_t source, const BoundSource& wire,
+                                  const std::vector<std::size_t>& stack) const {
+  // The cycle: from the source's place on the stack back to the source, each link a wire.
+  std::string cycle;
+  const auto at = std::find(stack.begin(), stack.end(), source);
+  for (auto it = at; it != stack.end(); ++it) cycle += v_.models_[*it].name + " <- ";
+  cycle += v_.models_[source].name;
+  int line = v_.models_[reader].line;
+  for (const auto& w : spec_.models[reader].inputs) {
+    if (w.source.rfind(v_.models_[source].name + ".", 0) == 0) line = w.line;
+  }
+  fail(line,
+       "algebraic loop: " + cycle + " (" + v_.models_[reader].name + " reads " + wire.text + ")");
+}
+
+std::vector<std::size_t> ComposedLoader::dependency_order() const {
   const std::size_t n = v_.models_.size();
   std::vector<int> color(n, 0);  // 0 new, 1 on the stack, 2 done
   std::vector<std::size_t> stack, order;
@@ -323,19 +369,7 @@ void ComposedLoader::order_models() {
     for (const auto& f : v_.models_[m].feeds) {
       if (f.source.kind != Kind::model) continue;
       const std::size_t d = f.source.model;
-      if (color[d] == 1) {
-        // The cycle: from d's place on the stack back to d, each link a wire.
-        std::string cycle;
-        const auto at = std::find(stack.begin(), stack.end(), d);
-        for (auto it = at; it != stack.end(); ++it) cycle += v_.models_[*it].name + " <- ";
-        cycle += v_.models_[d].name;
-        int line = v_.models_[m].line;
-        for (const auto& w : spec_.models[m].inputs) {
-          if (w.source.rfind(v_.models_[d].name + ".", 0) == 0) line = w.line;
-        }
-        fail(line, "algebraic loop: " + cycle + " (" + v_.models_[m].name + " reads " +
-                       f.source.text + ")");
-      }
+      if (color[d] == 1) report_cycle(m, d, f.source, stack);
       if (color[d] == 0) visit(d);
     }
     stack.pop_back();
@@ -345,44 +379,47 @@ void ComposedLoader::order_models() {
   for (std::size_t m = 0; m < n; ++m) {
     if (color[m] == 0) visit(m);
   }
-  for (std::size_t m : order) {
-    auto& bm = v_.models_[m];
-    bool is_static = !bm.active_while.bound();
-    bool reads_air = false;
-    bool reads_signal = false;
-    for (const auto& f : bm.feeds) {
-      switch (f.source.kind) {
-        case Kind::model:
-          is_static = is_static && v_.models_[f.source.model].is_static;
-          reads_air = reads_air || v_.models_[f.source.model].reads_air;
-          reads_signal = reads_signal || v_.models_[f.source.model].reads_signal;
-          break;
-        case Kind::signal:
-          is_static = false;
-          reads_signal = true;
-          for (const auto& s : flight_signals()) {
-            if (s.signal == f.source.signal && s.air_data) reads_air = true;
-          }
-          break;
-        case Kind::constant:
-          break;
-        default:
-          is_static = false;
-      }
+  return order;
+}
+
+void ComposedLoader::classify_model(std::size_t m) {
+  auto& bm = v_.models_[m];
+  bool is_static = !bm.active_while.bound();
+  bool reads_air = false;
+  bool reads_signal = false;
+  for (const auto& f : bm.feeds) {
+    switch (f.source.kind) {
+      case Kind::model:
+        is_static = is_static && v_.models_[f.source.model].is_static;
+        reads_air = reads_air || v_.models_[f.source.model].reads_air;
+        reads_signal = reads_signal || v_.models_[f.source.model].reads_signal;
+        break;
+      case Kind::signal:
+        is_static = false;
+        reads_signal = true;
+        reads_air = reads_air || is_air_data(f.source.signal);
+        break;
+      case Kind::constant:
+        break;
+      default:
+        is_static = false;
     }
-    for (const auto& f : bm.feeds) {
-      const FlightSignal sig = f.source.signal;
-      v_.reads_rate_ecef_ = v_.reads_rate_ecef_ || (f.source.kind == Kind::signal &&
-                                                    (sig == FlightSignal::rate_ecef_roll ||
-                                                     sig == FlightSignal::rate_ecef_pitch ||
-                                                     sig == FlightSignal::rate_ecef_yaw));
-    }
-    bm.is_static = is_static;
-    bm.reads_air = reads_air;
-    bm.reads_signal = reads_signal;
-    (is_static ? v_.static_order_ : v_.order_).push_back(m);
-    if (!is_static && !reads_signal) v_.state_order_.push_back(m);
+    const FlightSignal sig = f.source.signal;
+    v_.reads_rate_ecef_ = v_.reads_rate_ecef_ ||
+                          (f.source.kind == Kind::signal && (sig == FlightSignal::rate_ecef_roll ||
+                                                             sig == FlightSignal::rate_ecef_pitch ||
+                                                             sig == FlightSignal::rate_ecef_yaw));
   }
+  bm.is_static = is_static;
+  bm.reads_air = reads_air;
+  bm.reads_signal = reads_signal;
+  (is_static ? v_.static_order_ : v_.order_).push_back(m);
+  if (!is_static && !reads_signal) v_.state_order_.push_back(m);
+}
+
+void ComposedLoader::order_models() {
+  // Dependencies come first in the order, so each model's classification sees its sources'.
+  for (std::size_t m : dependency_order()) classify_model(m);
 }
 
 void ComposedLoader::evaluate_at_load() {
@@ -400,6 +437,27 @@ void ComposedLoader::evaluate_at_load() {
   }
 }
 
+void ComposedLoader::bind_by_standard_name(const QuantityInfo& info, BoundSource& slot, int& line) {
+  // Among the variables the models flag <isOutput/>.
+  std::vector<std::string> found;
+  for (std::size_t m = 0; m < v_.models_.size(); ++m) {
+    const auto& vars = v_.models_[m].model.variables();
+    for (std::size_t k = 0; k < vars.size(); ++k) {
+      if (vars[k].is_output && (vars[k].name == info.name || vars[k].var_id == info.name)) {
+        found.push_back(v_.models_[m].name + "." + vars[k].var_id);
+      }
+    }
+  }
+  if (found.size() > 1) {
+    fail(spec_.models.front().line, std::string(info.name) + " is an output of " + found[0] +
+                                        " and " + found[1] + ": name one in [outputs]");
+  }
+  if (found.size() == 1) {
+    slot = resolve(found[0], spec_.models.front().line);
+    line = v_.models_[slot.model].line;
+  }
+}
+
 void ComposedLoader::bind_quantities() {
   std::array<int, kQuantityCount> line{};
   for (const SpecWire& w : spec_.outputs) {
@@ -414,27 +472,7 @@ void ComposedLoader::bind_quantities() {
     const auto q = static_cast<Quantity>(qi);
     const QuantityInfo& info = quantity_info(q);
     auto& slot = v_.quantities_[qi];
-    if (!slot.bound()) {
-      // By the standard name, among the variables the models flag <isOutput/>.
-      std::vector<std::string> found;
-      for (std::size_t m = 0; m < v_.models_.size(); ++m) {
-        const auto& vars = v_.models_[m].model.variables();
-        for (std::size_t k = 0; k < vars.size(); ++k) {
-          if (!vars[k].is_output || (vars[k].name != info.name && vars[k].var_id != info.name)) {
-            continue;
-          }
-          found.push_back(v_.models_[m].name + "." + vars[k].var_id);
-        }
-      }
-      if (found.size() > 1) {
-        fail(spec_.models.front().line, std::string(info.name) + " is an output of " + found[0] +
-                                            " and " + found[1] + ": name one in [outputs]");
-      }
-      if (found.size() == 1) {
-        slot = resolve(found[0], spec_.models.front().line);
-        line[qi] = v_.models_[slot.model].line;
-      }
-    }
+    if (!slot.bound()) bind_by_standard_name(info, slot, line[qi]);
     if (!slot.bound()) {
       if (info.required) {
         fail(spec_.models.front().line, std::string("no model output is ") +
@@ -556,6 +594,90 @@ void ComposedLoader::bind_mass() {
   v_.initial_cm_station_m_ = value(Quantity::mrc_station) - value(Quantity::cm_x);
 }
 
+void ComposedLoader::load_trigger(const SpecEvent& se, ComposedVehicle::Event& e) {
+  std::istringstream ss(se.when.target);
+  std::string left, op, right, extra;
+  ss >> left >> op >> right;
+  if (left.empty() || right.empty() || (ss >> extra)) {
+    fail(se.when.line, "expected 'when = state.NAME|time >=|<=|crosses VALUE'");
+  }
+  e.has_trigger_g = true;
+  UnitDimension d = UnitDimension::time;
+  double factor = 1.0;
+  if (left == "time") {
+    e.on_time = true;
+  } else {
+    const BoundSource l = resolve(left, se.when.line);
+    if (l.kind != Kind::state) {
+      fail(se.when.line,
+           "a trigger compares state.NAME or time (an event sees the vehicle "
+           "states only), not \"" +
+               left + "\"");
+    }
+    e.state = l.index;
+    const DmlUnit u = unit_of(spec_.states[l.index].unit, se.when.line, left);
+    d = u.dimension;
+    factor = u.si_factor;
+  }
+  if (op == ">=") {
+    e.direction = +1;
+  } else if (op == "<=") {
+    e.direction = -1;
+  } else if (op == "crosses") {
+    e.direction = 0;
+  } else {
+    fail(se.when.line, "\"" + op + "\" is not >=, <= or crosses");
+  }
+  const BoundSource r = resolve(right, se.when.line, true, d, factor);
+  check_dimension(r, d, se.when.line, "the trigger's " + left);
+  mark_used(r);
+  e.threshold_si = load_value(r, se.when.line);
+}
+
+void ComposedLoader::load_follower(const SpecEvent& se, std::size_t slot_of_se,
+                                   const std::map<std::string, std::size_t>& slot) {
+  const auto it = slot.find(se.after.source);
+  if (it == slot.end()) fail(se.after.line, "no [event " + se.after.source + "]");
+  if (it->second == slot_of_se) fail(se.after.line, "an event cannot follow itself");
+  auto& before = v_.events_[it->second];
+  if (!before.then.empty()) {
+    fail(se.after.line, "event " + se.after.source + " is already followed by " + before.then);
+  }
+  before.then = se.name;
+  if (se.delay.source.empty()) return;
+  const BoundSource d = resolve(se.delay.source, se.delay.line, true, UnitDimension::time);
+  check_dimension(d, UnitDimension::time, se.delay.line, "delay");
+  before.then_delay_s = load_value(d, se.delay.line);
+  if (!(before.then_delay_s >= 0.0)) fail(se.delay.line, "delay must not be negative");
+}
+
+ComposedVehicle::Change ComposedLoader::load_change(const SpecWire& s) {
+  const BoundSource target = resolve(s.target, s.line);
+  ComposedVehicle::Change c;
+  DmlUnit u;
+  if (target.kind == Kind::state) {
+    u = unit_of(spec_.states[target.index].unit, s.line, s.target);
+  } else if (target.kind == Kind::parameter) {
+    c.state = false;
+    u = unit_of(spec_.parameters[target.index].unit, s.line, s.target);
+  } else {
+    fail(s.line, "an event sets state.NAME or parameter.NAME, not \"" + s.target + "\"");
+  }
+  c.index = target.index;
+  const BoundSource value = resolve(s.source, s.line, true, u.dimension, u.si_factor);
+  check_dimension(value, u.dimension, s.line, s.target);
+  mark_used(value);
+  c.value_si = load_value(value, s.line);
+  if (!c.state) {
+    try {
+      v_.check_parameter(c.index, c.value_si);
+    } catch (const std::invalid_argument& ex) {
+      fail(s.line, ex.what());
+    }
+  }
+  return c;
+}
+
 void ComposedLoader::load_events() {
   std::map<std::string, std::size_t> slot;
   for (std::size_t i = 0; i < spec_.events.size(); ++i) {
@@ -576,89 +698,13 @@ void ComposedLoader::load_events() {
                                   : " has no trigger (when = ... or "
                                     "after = EVENT)"));
     }
-    if (has_when) {
-      std::istringstream ss(se.when.target);
-      std::string left, op, right, extra;
-      ss >> left >> op >> right;
-      if (left.empty() || right.empty() || (ss >> extra)) {
-        fail(se.when.line, "expected 'when = state.NAME|time >=|<=|crosses VALUE'");
-      }
-      e.has_trigger_g = true;
-      UnitDimension d = UnitDimension::time;
-      double factor = 1.0;
-      if (left == "time") {
-        e.on_time = true;
-      } else {
-        const BoundSource l = resolve(left, se.when.line);
-        if (l.kind != Kind::state) {
-          fail(se.when.line,
-               "a trigger compares state.NAME or time (an event sees the vehicle "
-               "states only), not \"" +
-                   left + "\"");
-        }
-        e.state = l.index;
-        const DmlUnit u = unit_of(spec_.states[l.index].unit, se.when.line, left);
-        d = u.dimension;
-        factor = u.si_factor;
-      }
-      if (op == ">=") {
-        e.direction = +1;
-      } else if (op == "<=") {
-        e.direction = -1;
-      } else if (op == "crosses") {
-        e.direction = 0;
-      } else {
-        fail(se.when.line, "\"" + op + "\" is not >=, <= or crosses");
-      }
-      const BoundSource r = resolve(right, se.when.line, true, d, factor);
-      check_dimension(r, d, se.when.line, "the trigger's " + left);
-      mark_used(r);
-      e.threshold_si = load_value(r, se.when.line);
-    }
+    if (has_when) load_trigger(se, e);
     if (has_after) {
-      const auto it = slot.find(se.after.source);
-      if (it == slot.end()) fail(se.after.line, "no [event " + se.after.source + "]");
-      if (it->second == i) fail(se.after.line, "an event cannot follow itself");
-      auto& before = v_.events_[it->second];
-      if (!before.then.empty()) {
-        fail(se.after.line, "event " + se.after.source + " is already followed by " + before.then);
-      }
-      before.then = se.name;
-      if (!se.delay.source.empty()) {
-        const BoundSource d = resolve(se.delay.source, se.delay.line, true, UnitDimension::time);
-        check_dimension(d, UnitDimension::time, se.delay.line, "delay");
-        before.then_delay_s = load_value(d, se.delay.line);
-        if (!(before.then_delay_s >= 0.0)) fail(se.delay.line, "delay must not be negative");
-      }
+      load_follower(se, i, slot);
     } else if (!se.delay.source.empty()) {
       fail(se.delay.line, "delay is for an event with after = EVENT");
     }
-    for (const SpecWire& s : se.sets) {
-      const BoundSource target = resolve(s.target, s.line);
-      ComposedVehicle::Change c;
-      DmlUnit u;
-      if (target.kind == Kind::state) {
-        u = unit_of(spec_.states[target.index].unit, s.line, s.target);
-      } else if (target.kind == Kind::parameter) {
-        c.state = false;
-        u = unit_of(spec_.parameters[target.index].unit, s.line, s.target);
-      } else {
-        fail(s.line, "an event sets state.NAME or parameter.NAME, not \"" + s.target + "\"");
-      }
-      c.index = target.index;
-      const BoundSource value = resolve(s.source, s.line, true, u.dimension, u.si_factor);
-      check_dimension(value, u.dimension, s.line, s.target);
-      mark_used(value);
-      c.value_si = load_value(value, s.line);
-      if (!c.state) {
-        try {
-          v_.check_parameter(c.index, c.value_si);
-        } catch (const std::invalid_argument& ex) {
-          fail(s.line, ex.what());
-        }
-      }
-      e.changes.push_back(c);
-    }
+    for (const SpecWire& s : se.sets) e.changes.push_back(load_change(s));
   }
 }
 
