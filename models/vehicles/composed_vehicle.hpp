@@ -247,6 +247,9 @@ class ComposedVehicle : public VehicleBase<ComposedVehicle> {
   TrimDeclaration trim_;  // from [trim] (composed_trim.cpp)
   std::vector<LinearInput> linear_inputs_;
   void declare_trim(const ComposedVehicleSpec& spec);
+  void declare_trim_controls(const ComposedVehicleSpec& spec);
+  void declare_trim_level(const ComposedVehicleSpec& spec);
+  void declare_trim_settings(const ComposedVehicleSpec& spec);
 };
 
 }  // namespace gnomon::models
