@@ -19,6 +19,7 @@ add_executable(gnomon
   gnomon/dml_sweep.cpp
   gnomon/mc_support.cpp
   gnomon/run_support.cpp
+  gnomon/command_line.cpp
   gnomon/solver_options.cpp
   gnomon/steady_trim_report.cpp
 )

@@ -123,42 +123,19 @@ int cmd_linearize(const std::vector<std::string>& args) {
       "STATE=DELTA,...: fly this perturbation nonlinearly and linearly; CSV of both")(
       "duration", po::value<double>(), "length of the --response runs [s] (default 10)");
   add_solver_options(desc);
-  po::variables_map vm;
-  try {
-    vm = parse_command(args, desc, "case");
-  } catch (const po::error& e) {
-    std::cerr << "gnomon linearize: " << e.what() << "\n";
-    return 2;
-  }
-  if (vm.count("help")) {
-    std::cout << desc;
+  int status = 0;
+  const auto parsed = parse_case_command("linearize", args, desc, status);
+  if (!parsed) return status;
+  const po::variables_map& vm = *parsed;
+  return report_failures("linearize", [&] {
+    const std::string text = make_output(read_request(vm));
+    if (vm.count("output")) {
+      harness::write_file_atomically(vm["output"].as<std::string>(), text);
+    } else {
+      std::cout << text;
+    }
     return 0;
-  }
-  if (!vm.count("case")) {
-    std::cerr << "gnomon linearize: no CASE given (see gnomon list)\n";
-    return 2;
-  }
-  std::string text;
-  try {
-    text = make_output(read_request(vm));
-  } catch (const solvers::SolverError& e) {
-    std::cerr << "gnomon linearize: " << e.what() << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "gnomon linearize: " << e.what() << "\n";
-    return 2;
-  }
-  if (!vm.count("output")) {
-    std::cout << text;
-    return 0;
-  }
-  try {
-    harness::write_file_atomically(vm["output"].as<std::string>(), text);
-  } catch (const std::exception& e) {
-    std::cerr << "gnomon linearize: " << e.what() << "\n";
-    return 2;
-  }
-  return 0;
+  });
 }
 
 }  // namespace gnomon::cli

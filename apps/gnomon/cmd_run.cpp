@@ -148,21 +148,10 @@ int cmd_run(const std::vector<std::string>& args) {
       "dispersions", po::value<std::string>(), "that batch's --dispersions FILE");
   add_solver_options(desc);
   add_view_options(desc);
-  po::variables_map vm;
-  try {
-    vm = parse_command(args, desc, "case");
-  } catch (const po::error& e) {
-    std::cerr << "gnomon run: " << e.what() << "\n";
-    return 2;
-  }
-  if (vm.count("help")) {
-    std::cout << desc;
-    return 0;
-  }
-  if (!vm.count("case")) {
-    std::cerr << "gnomon run: no CASE given (see gnomon list)\n";
-    return 2;
-  }
+  int status = 0;
+  const auto parsed = parse_case_command("run", args, desc, status);
+  if (!parsed) return status;
+  const po::variables_map& vm = *parsed;
   const auto units = read_units(vm);
   if (!units) return 2;
   simulator::Scenario c;
@@ -191,7 +180,7 @@ int cmd_run(const std::vector<std::string>& args) {
   }
   simulator::RunSummary summary;
   std::vector<double> last;
-  if (const int status = fly(c, *units, files, summary, last); status != 0) return status;
+  if (const int flown = fly(c, *units, files, summary, last); flown != 0) return flown;
   print_run_report(vm, c, summary, last, files.path, mc_note);
   return 0;
 }

@@ -161,31 +161,14 @@ int cmd_sensitivity(const std::vector<std::string>& args) {
       "covariance-output", po::value<std::string>(),
       "CSV of those moments (default out/CASE_covariance.csv)");
   add_solver_options(desc);
-  po::variables_map vm;
-  try {
-    vm = parse_command(args, desc, "case");
-  } catch (const po::error& e) {
-    std::cerr << "gnomon sensitivity: " << e.what() << "\n";
-    return 2;
-  }
-  if (vm.count("help")) {
-    std::cout << desc;
-    return 0;
-  }
-  if (!vm.count("case")) {
-    std::cerr << "gnomon sensitivity: no CASE given (see gnomon list)\n";
-    return 2;
-  }
-  try {
+  int status = 0;
+  const auto parsed = parse_case_command("sensitivity", args, desc, status);
+  if (!parsed) return status;
+  const po::variables_map& vm = *parsed;
+  return report_failures("sensitivity", [&] {
     write(read_request(vm));
-  } catch (const solvers::SolverError& e) {
-    std::cerr << "gnomon sensitivity: " << e.what() << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "gnomon sensitivity: " << e.what() << "\n";
-    return 2;
-  }
-  return 0;
+    return 0;
+  });
 }
 
 }  // namespace gnomon::cli

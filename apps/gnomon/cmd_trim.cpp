@@ -82,21 +82,10 @@ int cmd_trim(const std::vector<std::string>& args) {
       "participant data set for the pitch comparison (default: the case's)")(
       "set", po::value<std::vector<std::string>>()->composing(),
       "SECTION.KEY=VALUE: a case-file value, checked as the file's own (repeatable)");
-  po::variables_map vm;
-  try {
-    vm = parse_command(args, desc, "case");
-  } catch (const po::error& e) {
-    std::cerr << "gnomon trim: " << e.what() << "\n";
-    return 2;
-  }
-  if (vm.count("help")) {
-    std::cout << desc;
-    return 0;
-  }
-  if (!vm.count("case")) {
-    std::cerr << "gnomon trim: no CASE given (see gnomon list)\n";
-    return 2;
-  }
+  int status = 0;
+  const auto parsed = parse_case_command("trim", args, desc, status);
+  if (!parsed) return status;
+  const po::variables_map& vm = *parsed;
   simulator::Scenario c;
   try {
     const runner::CaseSpec spec =

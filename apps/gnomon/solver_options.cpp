@@ -111,14 +111,4 @@ simulator::Scenario with_solver_options(const po::variables_map& vm,
   return c;
 }
 
-po::variables_map parse_command(const std::vector<std::string>& args,
-                                const po::options_description& desc, const char* positional_name) {
-  po::positional_options_description pos;
-  if (positional_name) pos.add(positional_name, 1);
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(desc).positional(pos).run(), vm);
-  po::notify(vm);
-  return vm;
-}
-
 }  // namespace gnomon::cli

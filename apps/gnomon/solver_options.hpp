@@ -2,6 +2,7 @@
 // The solver options shared by `run` and `validate`: they override a case file's [solver].
 #include <boost/program_options.hpp>
 
+#include "apps/gnomon/command_line.hpp"
 #include "scenario/scenario_builder.hpp"
 #include "simulator/run.hpp"
 
@@ -21,10 +22,5 @@ std::vector<runner::Override> read_overrides(const boost::program_options::varia
 // The case of the positional CASE with the command line's --set values applied when it is read.
 simulator::Scenario load_case_with_overrides(const boost::program_options::variables_map& vm,
                                              const std::string& id_or_path);
-
-// Parses args against desc (with CASE as the first positional); unknown options are errors.
-boost::program_options::variables_map parse_command(
-    const std::vector<std::string>& args, const boost::program_options::options_description& desc,
-    const char* positional_name);
 
 }  // namespace gnomon::cli
