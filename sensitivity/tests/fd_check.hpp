@@ -204,6 +204,8 @@ inline void expect_matches_finite_differences(const FdCheck& check) {
       }
       return (3.0 * nominal[k][c] - 4.0 * fd.minus[k][c] + fd.minus2[k][c]) / (2.0 * h);
     };
+    double worst_ratio = 0.0;
+    std::size_t worst_column = 0;
     for (std::size_t c = 0; c < columns; ++c) {
       double fd_max = 0.0, err_max = 0.0;
       std::size_t worst = 0;
@@ -244,6 +246,10 @@ inline void expect_matches_finite_differences(const FdCheck& check) {
           }
         }
       }
+      if (err_max / allowed > worst_ratio) {
+        worst_ratio = err_max / allowed;
+        worst_column = c;
+      }
       EXPECT_LE(err_max, allowed) << check.case_id << ": d(" << names[c] << ")/d("
                                   << check.params[j].name << ") at row " << worst
                                   << " (t = " << rows[worst][0] << "): sensitivity "
@@ -251,6 +257,10 @@ inline void expect_matches_finite_differences(const FdCheck& check) {
                                   << d_fd_at(worst, c) << " (one-sided " << d_plus_at(worst, c)
                                   << " and " << d_minus_at(worst, c) << "), column max " << fd_max;
     }
+    // How close the parameter came to failing, for step studies.
+    std::cout << check.case_id << ": d(*)/d(" << check.params[j].name << "), step " << h
+              << ": the largest error is " << worst_ratio << " of its allowance, in "
+              << names[worst_column] << "\n";
   }
 }
 

@@ -5,12 +5,87 @@
 // error of the extrapolation does too.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <cstdlib>
+
+#include "scenario/scenario_builder.hpp"
 #include "sensitivity/tests/fd_check.hpp"
 
 namespace gnomon::sensitivity {
 namespace {
 
 using testing::expect_matches_finite_differences;
+// A step study for one parameter, by environment variables (disabled: run it with
+// --gtest_also_run_disabled_tests --gtest_filter='*StepStudy'): P_CASE, P_BASE (overrides
+// KEY=VALUE;...), P_PARAM, P_COLS and P_ROWS (;-separated SI column names and row indices),
+// P_SRTOLS (the sensitivity runs' tolerances), P_RTOLS and P_STEPS (the difference runs'). It
+// prints the sensitivity, then per tolerance and step the Richardson difference, the central
+// one (c) and the sixth-order one over h, 2h and 3h (6th):
+// (45 (x(p+h) - x(p-h)) - 9 (x(p+2h) - x(p-2h)) + (x(p+3h) - x(p-3h))) / 60h.
+std::vector<std::string> env_list(const char* name, const char* dflt) {
+  const char* v = std::getenv(name);
+  std::string s = v ? v : dflt;
+  std::vector<std::string> out;
+  std::size_t a = 0;
+  while (a <= s.size()) {
+    std::size_t b = s.find(';', a);
+    if (b == std::string::npos) b = s.size();
+    if (b > a) out.push_back(s.substr(a, b - a));
+    a = b + 1;
+  }
+  return out;
+}
+TEST(SensitivityFdSlow, DISABLED_StepStudy) {
+  const std::string id = env_list("P_CASE", "atmos_13p1")[0];
+  const std::string path = runner::resolve_case_path(id);
+  std::vector<runner::Override> base;
+  for (const auto& kv : env_list("P_BASE", "")) {
+    const auto e = kv.find('=');
+    base.push_back({kv.substr(0, e), kv.substr(e + 1)});
+  }
+  const std::string pname = env_list("P_PARAM", "initial.altitude_ft")[0];
+  const auto cols = env_list("P_COLS", "aileronDeflection_deg");
+  std::vector<std::size_t> rowsk;
+  for (const auto& r : env_list("P_ROWS", "51")) rowsk.push_back(std::stoul(r));
+  const auto names = runner::column_names(runner::UnitSystem::si,
+                                          runner::load_case(id).vehicle->extra_column_names());
+  std::vector<std::size_t> ci;
+  for (const auto& c : cols) {
+    std::size_t k = 0;
+    while (k < names.size() && names[k] != c) ++k;
+    ASSERT_LT(k, names.size()) << c;
+    ci.push_back(k);
+  }
+  for (const auto& rt : env_list("P_SRTOLS", "1e-12")) {
+    const double rtol = std::stod(rt);
+    const auto finish = [&](simulator::Scenario sc) { return testing::tight(std::move(sc), rtol); };
+    const Problem problem = make_problem(path, base, {pname}, finish);
+    std::vector<std::vector<double>> d_rows;
+    run(problem, [&](std::span<const double>, std::span<const double> d) {
+      d_rows.emplace_back(d.begin(), d.end());
+    });
+    std::printf("SENS rtol %s:", rt.c_str());
+    for (std::size_t c : ci)
+      for (std::size_t k : rowsk) std::printf(" %.10e", d_rows[k][c]);
+    std::printf("\n");
+  }
+  for (const auto& rt : env_list("P_RTOLS", "1e-12")) {
+    for (const auto& hs : env_list("P_STEPS", "0.3")) {
+      const double h = std::stod(hs);
+      const testing::FdRuns fd = testing::fd_runs(path, base, {pname, h}, std::stod(rt), 1.0);
+      std::printf("FD rtol %s h %s:", rt.c_str(), hs.c_str());
+      for (std::size_t c : ci)
+        for (std::size_t k : rowsk) {
+          const double d1 = (fd.plus[k][c] - fd.minus[k][c]) / (2.0 * h);
+          const double d2 = (fd.plus2[k][c] - fd.minus2[k][c]) / (4.0 * h);
+          const double d3 = (fd.plus3[k][c] - fd.minus3[k][c]) / (6.0 * h);
+          std::printf(" %.10e(c%.3e,6th %.10e)", (4.0 * d1 - d2) / 3.0, d1,
+                      1.5 * d1 - 0.6 * d2 + 0.1 * d3);
+        }
+      std::printf("\n");
+    }
+  }
+}
 
 TEST(SensitivityFdSlow, Case01) {
   expect_matches_finite_differences({"atmos_01",
