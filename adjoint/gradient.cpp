@@ -40,6 +40,15 @@ constexpr long kCheckpointSteps = 100;
 // 1e-12.
 constexpr double kBackwardRtol = 1e-10;
 
+// The quadratures' relative tolerance: 100 times below the 1e-6 the gradient is wanted to. At
+// the adjoint's 1e-10 they took 2 490 backward steps on case 13.1 (F16_aero:*, altitude at 20 s),
+// at 1e-8 2 210, with every one of the 744 components within 1e-8 of the largest of a backward
+// pass at rtol 1e-12 either way (docs/adjoint.md). Without the quadratures in the error test
+// (CVodeSetQuadErrConB false) it took 1 580 steps, but 14 components missed that pass by more
+// than 1e-6 of themselves and 1e-9 of the largest: their integrands have kinks at the tables'
+// breakpoints, which only the error test makes the steps resolve.
+constexpr double kQuadratureRtol = 1e-8;
+
 struct User {
   ReverseProducts* products = nullptr;
   Eigen::MatrixXd jac;
@@ -209,8 +218,10 @@ class Cvodes {
     if (quadratures) {
       ok(CVodeQuadInitB(mem_, which, quad_b, qb.get()), "CVodeQuadInitB", t1);
       // The quadratures' absolute tolerance: 1e-3 of the adjoint's, which is what keeps the
-      // smallest gradient components of case 13.1 within 1e-6 of forward sensitivities.
-      ok(CVodeQuadSStolerancesB(mem_, which, rtol_b, 1e-3 * atol_b), "CVodeQuadSStolerancesB", t1);
+      // smallest gradient components of case 13.1 within 1e-6 of forward sensitivities; their
+      // relative one kQuadratureRtol.
+      ok(CVodeQuadSStolerancesB(mem_, which, std::max(rtol_b, kQuadratureRtol), 1e-3 * atol_b),
+         "CVodeQuadSStolerancesB", t1);
       ok(CVodeSetQuadErrConB(mem_, which, SUNTRUE), "CVodeSetQuadErrConB", t1);
     }
     ok(CVodeB(mem_, t0, CV_NORMAL), "CVodeB", t0);
