@@ -17,10 +17,12 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <memory>
 #include <stdexcept>
 
 #include "adjoint/reverse_products.hpp"
+#include "models/eom/rigid_body.hpp"
 #include "simulator/run.hpp"
 #include "solvers/sundials_common.hpp"
 
@@ -257,16 +259,25 @@ class Cvodes {
   SUNLinearSolver ls_b_ = nullptr;
 };
 
-// The run up to the objective's time with its events, to refuse what the backward pass does
-// not handle. Skipped when nothing but command events can happen.
-void check_events(const GradientProblem& p) {
+// A vehicle event the nominal run fired before the objective's time: its time and its index in
+// Vehicle::vehicle_events().
+struct VehicleEventAt {
+  double t = 0.0;
+  std::size_t index = 0;
+};
+
+// The run up to the objective's time with its events: the vehicle events the backward pass
+// splits at, and a refusal of what it does not handle. Skipped when nothing but command events
+// can happen.
+std::vector<VehicleEventAt> check_events(const GradientProblem& p) {
   const simulator::Scenario& sc = p.nominal;
   if (sc.environment.turbulence.active()) {
     throw std::invalid_argument("--objective " + p.objective.text +
                                 ": the case has turbulence, whose sampled noise the adjoint "
                                 "does not differentiate");
   }
-  if (sc.vehicle->vehicle_events().empty() && sc.stops.empty()) return;
+  const std::vector<models::VehicleEvent> events = sc.vehicle->vehicle_events();
+  if (events.empty() && sc.stops.empty()) return {};
   simulator::Scenario to_t = sc;
   to_t.end_time_s = p.objective.time_s;
   models::VehicleRunState state =
@@ -279,22 +290,165 @@ void check_events(const GradientProblem& p) {
                                 ": the run stops at t = " + std::to_string(r.t_final) + " s (" +
                                 r.stop_reason + "), before the objective's time");
   }
+  std::vector<VehicleEventAt> out;
   for (const events::EventLogEntry& e : r.log) {
+    if (e.t >= p.objective.time_s) continue;
     const bool command = std::any_of(sc.time_events.begin(), sc.time_events.end(),
                                      [&](const auto& ev) { return ev.name == e.name; });
-    if (!command && e.t < p.objective.time_s) {
-      throw std::invalid_argument(
-          "--objective " + p.objective.text + ": the event " + e.name +
-          " at t = " + std::to_string(e.t) +
-          " s comes before the objective's time; the adjoint handles command events only "
-          "(docs/adjoint.md); gnomon sensitivity differentiates through it");
+    if (command) continue;
+    const auto it = std::find_if(events.begin(), events.end(),
+                                 [&](const auto& ev) { return ev.name == e.name; });
+    if (it == events.end()) {
+      throw std::invalid_argument("--objective " + p.objective.text + ": the event " + e.name +
+                                  " at t = " + std::to_string(e.t) +
+                                  " s comes before the objective's time; the adjoint handles "
+                                  "command and vehicle events only (docs/adjoint.md); gnomon "
+                                  "sensitivity differentiates through it");
     }
+    for (std::size_t j = 0; j < p.names.size(); ++j) {
+      if (!p.is_dml[j]) continue;
+      throw std::invalid_argument(
+          "--params " + p.names[j] + ": DAVE-ML parameters across the vehicle event " + e.name +
+          " at t = " + std::to_string(e.t) +
+          " s are not differentiated by the adjoint (their effect on the event's map and time); "
+          "gnomon sensitivity differentiates them, or take an objective before the event");
+    }
+    out.push_back({e.t, static_cast<std::size_t>(it - events.begin())});
   }
+  return out;
 }
 
 }  // namespace
 
 namespace {
+
+// An event between two segments: a command event (index into Scenario::time_events) or a
+// vehicle event (index into Vehicle::vehicle_events()).
+struct Break {
+  double t = 0.0;
+  bool vehicle = false;
+  std::size_t index = 0;
+};
+
+struct Segment {
+  double t0 = 0.0, t1 = 0.0;
+  std::vector<double> y0;  // the state at t0 (after its event)
+  std::vector<double> parameters;
+  std::vector<std::vector<double>> dparam;
+  std::unique_ptr<Cvodes> solver;
+  Break event;  // at t0 (segments after the first)
+  // A vehicle event's state and run parameters just before it.
+  std::vector<double> y_minus, parameters_minus;
+};
+
+// The step of the differences along the trajectory in dg/dt (as forward sensitivities take it).
+double trajectory_step(double t) {
+  return 1e-4 * std::max(1.0, std::abs(t));
+}
+
+// Across the vehicle event at s.t0 with the jump x+ = h(x-, p) on the vehicle's states, at
+// tau(p) (a state event g(t, x) = 0, or one scheduled a delay after another): lambda holds
+// lambda+ on entry and lambda- on return. With w = h_x f- - f+ and mu = lambda+^T w (plus the mu
+// of the events this one scheduled, whose times move with this one's),
+//   lambda- = h_x^T lambda+ - mu g_x^T / (g_x f- + g_t)      (a state event)
+//   lambda- = h_x^T lambda+, and mu waits for the scheduling event   (a scheduled one)
+//   dJ/dp  += lambda+^T h_p - mu g_p / (g_x f- + g_t) + mu_scheduled d(delay)/dp,
+// the transpose of forward sensitivities' s+ = h_x s- + h_p + w dtau/dp. h_x, g_x and the time
+// derivative by central differences (the bundled vehicles' maps are affine, so exact to
+// rounding); h_p, g_p and the delays' derivatives between the perturbed scenarios' maps.
+void vehicle_jump(ReverseProducts& products, models::VehicleRunState& run,
+                  const models::VehicleEvent& ev, const Segment& s, const Segment& before,
+                  std::span<double> lambda, std::span<double> grad,
+                  std::map<std::string, double>& pending) {
+  const double t = s.t0;
+  const std::size_t n = lambda.size();
+  const std::size_t v0 = eom::kRigidBodyStates;
+  const std::size_t nv = s.y0.size() >= v0 ? s.y0.size() - v0 : 0;
+  std::vector<double> f_minus(n), f_plus(n);
+  run.parameters = s.parameters_minus;
+  products.f(t, s.y_minus, f_minus);
+  run.parameters = s.parameters;
+  products.f(t, s.y0, f_plus);
+  const std::span<const double> xv(s.y_minus.data() + v0, nv);
+  // The map's differences along a vehicle-state direction d: (h(x + e d) - h(x - e d)) / 2e.
+  std::vector<double> a(nv), b(nv), pa, pb, hd(nv);
+  const auto map_along = [&](std::span<const double> d, double e) {
+    for (std::size_t k = 0; k < nv; ++k) {
+      a[k] = xv[k] + e * d[k];
+      b[k] = xv[k] - e * d[k];
+    }
+    pa = s.parameters_minus;
+    pb = s.parameters_minus;
+    ev.apply(t, a, pa);
+    ev.apply(t, b, pb);
+    for (std::size_t k = 0; k < nv; ++k) hd[k] = (a[k] - b[k]) / (2.0 * e);
+  };
+  const auto step_along = [&](std::span<const double> d) {
+    double ratio = 0.0;
+    for (std::size_t k = 0; k < nv; ++k) {
+      ratio = std::max(ratio, std::abs(d[k]) / std::max(std::abs(xv[k]), 1.0));
+    }
+    return ratio > 0.0 ? 1e-7 / ratio : 0.0;
+  };
+  // w = h_x f- - f+: the rigid body does not jump.
+  std::vector<double> w(n);
+  for (std::size_t k = 0; k < n; ++k) w[k] = f_minus[k] - f_plus[k];
+  {
+    const std::span<const double> fv(f_minus.data() + v0, nv);
+    const double e = step_along(fv);
+    std::fill(hd.begin(), hd.end(), 0.0);
+    if (e > 0.0) map_along(fv, e);
+    for (std::size_t k = 0; k < nv; ++k) w[v0 + k] = hd[k] - f_plus[v0 + k];
+  }
+  double mu = 0.0;
+  for (std::size_t k = 0; k < n; ++k) mu += lambda[k] * w[k];
+  const std::span<const double> lv(lambda.data() + v0, nv);
+  const ReverseProducts::EventTerms terms =
+      products.event_terms(t, s.event.index, xv, s.parameters_minus, before.dparam, lv);
+  // The events this one scheduled move with it, by their delay's derivative besides.
+  if (!ev.then.empty()) {
+    if (const auto it = pending.find(ev.then); it != pending.end()) {
+      for (std::size_t j = 0; j < grad.size(); ++j) grad[j] += it->second * terms.d_delay[j];
+      mu += it->second;
+      pending.erase(it);
+    }
+  }
+  for (std::size_t j = 0; j < grad.size(); ++j) grad[j] += terms.lambda_hp[j];
+  // h_x^T lambda+, column by column of h_x.
+  std::vector<double> hx_t_lambda(nv, 0.0), unit(nv, 0.0);
+  for (std::size_t m = 0; m < nv; ++m) {
+    unit[m] = 1.0;
+    map_along(unit, 1e-6 * std::max(std::abs(xv[m]), 1.0));
+    unit[m] = 0.0;
+    for (std::size_t k = 0; k < nv; ++k) hx_t_lambda[m] += lv[k] * hd[k];
+  }
+  if (!ev.g) {
+    for (std::size_t m = 0; m < nv; ++m) lambda[v0 + m] = hx_t_lambda[m];
+    pending[ev.name] += mu;
+    return;
+  }
+  // g_x and dg/dt along the trajectory, g_x f- + g_t.
+  const double e = trajectory_step(t);
+  for (std::size_t k = 0; k < nv; ++k) {
+    a[k] = xv[k] + e * f_minus[v0 + k];
+    b[k] = xv[k] - e * f_minus[v0 + k];
+  }
+  const double g_dot = (ev.g(t + e, a) - ev.g(t - e, b)) / (2.0 * e);
+  if (!(std::abs(g_dot) > 0.0)) {
+    throw std::runtime_error("the event " + ev.name + " at t = " + std::to_string(t) +
+                             " s: its function does not cross zero (dg/dt = 0)");
+  }
+  for (std::size_t m = 0; m < nv; ++m) {
+    const double em = 1e-6 * std::max(std::abs(xv[m]), 1.0);
+    std::copy(xv.begin(), xv.end(), a.begin());
+    std::copy(xv.begin(), xv.end(), b.begin());
+    a[m] += em;
+    b[m] -= em;
+    const double g_x = (ev.g(t, a) - ev.g(t, b)) / (2.0 * em);
+    lambda[v0 + m] = hx_t_lambda[m] - mu * g_x / g_dot;
+  }
+  for (std::size_t j = 0; j < grad.size(); ++j) grad[j] -= mu * terms.g_p[j] / g_dot;
+}
 
 // One adjoint pass; `integrate_all` off, only the parameters the forward pass read get a
 // quadrature, and `missed` says whether the backward pass found another with a nonzero product
@@ -308,13 +462,14 @@ GradientResult attempt(const GradientProblem& p, bool integrate_all, bool& misse
                                 ": the adjoint is CVODES'; give cvode-bdf or cvode-adams");
   }
   const int lmm = o.method == solvers::Method::cvode_adams ? CV_ADAMS : CV_BDF;
-  check_events(p);
+  const std::vector<VehicleEventAt> vehicle_events = check_events(p);
   ReverseProducts products(p);
   const std::size_t n = products.state_size();
   const std::size_t np = products.num_params();
   const double T = p.objective.time_s;
 
-  // Segments between the command events before T, in the run loop's order (time, then name).
+  // Segments between the events before T: the command events in the run loop's order (time,
+  // then name) and the vehicle events at the times the nominal run located them.
   std::vector<std::size_t> order(sc.time_events.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -322,10 +477,16 @@ GradientResult attempt(const GradientProblem& p, bool integrate_all, bool& misse
     const auto& eb = sc.time_events[b];
     return ea.t_s != eb.t_s ? ea.t_s < eb.t_s : ea.name < eb.name;
   });
-  std::vector<std::size_t> events;  // applied before T
+  std::vector<Break> events;  // applied before T
   for (const std::size_t i : order) {
-    if (sc.time_events[i].t_s < T) events.push_back(i);
+    if (sc.time_events[i].t_s < T) events.push_back({sc.time_events[i].t_s, false, i});
   }
+  for (const VehicleEventAt& e : vehicle_events) events.push_back({e.t, true, e.index});
+  std::stable_sort(events.begin(), events.end(),
+                   [](const Break& a, const Break& b) { return a.t < b.t; });
+  const std::vector<models::VehicleEvent> vehicle_maps = sc.vehicle->vehicle_events();
+  const std::size_t v0 = eom::kRigidBodyStates;
+  const std::size_t nv = sc.vehicle->num_vehicle_states();
 
   User user;
   user.products = &products;
@@ -334,35 +495,36 @@ GradientResult attempt(const GradientProblem& p, bool integrate_all, bool& misse
   std::vector<double> y = simulator::initial_state(sc);
   products.difference_unreached(0.0, y);
 
-  struct Segment {
-    double t0 = 0.0, t1 = 0.0;
-    std::vector<double> y0;  // the state at t0
-    std::vector<double> parameters;
-    std::vector<std::vector<double>> dparam;
-    std::unique_ptr<Cvodes> solver;
-    std::size_t event = 0;  // the command event at t0 (segments after the first)
-  };
   std::vector<Segment> segments;
   GradientResult result;
   double t = 0.0;
   products.note_reads(!integrate_all);
   for (std::size_t k = 0; k <= events.size(); ++k) {
-    if (k > 0) {
-      // Apply the command event at the start of this segment.
-      const simulator::CommandEvent& ev = sc.time_events[events[k - 1]];
-      for (const auto& ch : ev.changes) {
-        double& v = run.parameters[ch.slot];
-        v = ch.increment ? v + ch.value_si : ch.value_si;
-      }
-      products.command_dparam(events[k - 1]);
-    }
     Segment s;
+    if (k > 0) {
+      const Break& b = events[k - 1];
+      s.event = b;
+      if (b.vehicle) {
+        // The vehicle's map on its states and the run parameters, as the run loop applies it.
+        s.y_minus = y;
+        s.parameters_minus = run.parameters;
+        const std::span<double> xv(y.data() + v0, nv);
+        products.event_dparam(t, b.index, xv, run.parameters);
+        vehicle_maps[b.index].apply(t, xv, run.parameters);
+      } else {
+        const simulator::CommandEvent& ev = sc.time_events[b.index];
+        for (const auto& ch : ev.changes) {
+          double& v = run.parameters[ch.slot];
+          v = ch.increment ? v + ch.value_si : ch.value_si;
+        }
+        products.command_dparam(b.index);
+      }
+    }
     s.t0 = t;
-    s.t1 = k < events.size() ? std::max(t, sc.time_events[events[k]].t_s) : T;
+    s.t1 = k < events.size() ? std::max(t, events[k].t) : T;
     s.y0 = y;
     s.parameters = run.parameters;
     s.dparam = products.dparam();
-    if (k > 0) s.event = events[k - 1];
     if (s.t1 > s.t0) {
       s.solver = std::make_unique<Cvodes>(ctx.get(), lmm, user, s.t0, y, o);
       s.solver->forward(s.t1, y);
@@ -386,6 +548,8 @@ GradientResult attempt(const GradientProblem& p, bool integrate_all, bool& misse
   std::vector<double> integrals(user.integrated.size(), 0.0);
   std::vector<double> lambda(n), grad(np, 0.0), f_minus(n), f_plus(n);
   result.value = products.objective(T, y, lambda, grad) * p.objective.to_output;
+  // lambda^T (h_x f- - f+) of scheduled events, waiting for the event that scheduled them.
+  std::map<std::string, double> pending;
   for (std::size_t k = segments.size(); k-- > 0;) {
     Segment& s = segments[k];
     run.parameters = s.parameters;
@@ -396,8 +560,13 @@ GradientResult attempt(const GradientProblem& p, bool integrate_all, bool& misse
       s.solver.reset();
     }
     if (k == 0) break;
+    if (s.event.vehicle) {
+      vehicle_jump(products, run, vehicle_maps[s.event.index], s, segments[k - 1], lambda, grad,
+                   pending);
+      continue;
+    }
     // The event at s.t0: a parameter that moves its time adds lambda^T (f- - f+) dtau/dp.
-    const std::vector<double> dtau = products.event_time_derivatives(s.event);
+    const std::vector<double> dtau = products.event_time_derivatives(s.event.index);
     if (std::any_of(dtau.begin(), dtau.end(), [](double d) { return d != 0.0; })) {
       const std::vector<double>& y_event = s.y0;
       run.parameters = segments[k - 1].parameters;

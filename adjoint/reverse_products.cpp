@@ -67,6 +67,7 @@ ReverseProducts::ReverseProducts(const GradientProblem& problem)
     const auto side = [](Side& s, const simulator::Scenario& built) {
       s.scenario = &built;
       s.run = built.vehicle->make_run_state(built.vehicle_parameters, built.dml_perturbations);
+      s.events = built.vehicle->vehicle_events();
     };
     side(c.plus, ps.plus);
     side(c.minus, ps.minus);
@@ -297,6 +298,62 @@ void ReverseProducts::command_dparam(std::size_t index) {
   }
 }
 
+void ReverseProducts::event_sides(double t, std::size_t i, std::size_t j,
+                                  std::span<const double> xv, std::span<const double> params,
+                                  const std::vector<double>& dparam, std::vector<double>& xa,
+                                  std::vector<double>& xb, std::vector<double>& pa,
+                                  std::vector<double>& pb) const {
+  const CaseParam& c = case_[j];
+  if (i >= c.plus.events.size() || i >= c.minus.events.size()) {
+    throw std::invalid_argument("--params " + problem_.names[c.name] +
+                                ": changes the vehicle's events");
+  }
+  xa.assign(xv.begin(), xv.end());
+  xb.assign(xv.begin(), xv.end());
+  pa.assign(params.begin(), params.end());
+  pb.assign(params.begin(), params.end());
+  for (std::size_t k = 0; k < pa.size() && k < dparam.size(); ++k) {
+    pa[k] += c.h * dparam[k];
+    pb[k] -= c.h * dparam[k];
+  }
+  c.plus.events[i].apply(t, xa, pa);
+  c.minus.events[i].apply(t, xb, pb);
+}
+
+void ReverseProducts::event_dparam(double t, std::size_t i, std::span<const double> xv,
+                                   std::span<const double> params) {
+  std::vector<double> xa, xb, pa, pb;
+  for (std::size_t j = 0; j < case_.size(); ++j) {
+    event_sides(t, i, j, xv, params, dparam_[j], xa, xb, pa, pb);
+    for (std::size_t k = 0; k < dparam_[j].size(); ++k) {
+      dparam_[j][k] = (pa[k] - pb[k]) / (2.0 * case_[j].h);
+    }
+  }
+}
+
+ReverseProducts::EventTerms ReverseProducts::event_terms(
+    double t, std::size_t i, std::span<const double> xv, std::span<const double> params,
+    const std::vector<std::vector<double>>& dparam_before, std::span<const double> lv) const {
+  EventTerms out;
+  const std::size_t np = problem_.names.size();
+  out.lambda_hp.assign(np, 0.0);
+  out.g_p.assign(np, 0.0);
+  out.d_delay.assign(np, 0.0);
+  std::vector<double> xa, xb, pa, pb;
+  for (std::size_t j = 0; j < case_.size(); ++j) {
+    const CaseParam& c = case_[j];
+    event_sides(t, i, j, xv, params, dparam_before[j], xa, xb, pa, pb);
+    double g = 0.0;
+    for (std::size_t k = 0; k < lv.size(); ++k) g += lv[k] * (xa[k] - xb[k]);
+    out.lambda_hp[c.name] = g / (2.0 * c.h);
+    const models::VehicleEvent& plus = c.plus.events[i];
+    const models::VehicleEvent& minus = c.minus.events[i];
+    if (plus.g && minus.g) out.g_p[c.name] = (plus.g(t, xv) - minus.g(t, xv)) / (2.0 * c.h);
+    out.d_delay[c.name] = (plus.then_delay_s - minus.then_delay_s) / (2.0 * c.h);
+  }
+  return out;
+}
+
 void ReverseProducts::difference_unreached(double t, std::span<const double> y) {
   if (problem_.dml.empty()) return;
   tap_pass(t, y, 0, false);
@@ -332,6 +389,7 @@ void ReverseProducts::difference_unreached(double t, std::span<const double> y) 
       s.scenario = &offset_scenarios_.back();
       s.run = sc_.vehicle->make_run_state(sc_.vehicle_parameters,
                                           offset_scenarios_.back().dml_perturbations);
+      s.events = sc_.vehicle->vehicle_events();
     };
     side(c.plus, c.h);
     side(c.minus, -c.h);

@@ -54,6 +54,24 @@ class ReverseProducts {
   std::vector<double> event_time_derivatives(std::size_t index) const;
   // A command event's effect on the case parameters' d(run parameters)/dp.
   void command_dparam(std::size_t index);
+  // The case parameters' side of a vehicle event i at time t, from the state's vehicle part
+  // xv and the run parameters just before it, through the perturbed scenarios' own event maps
+  // (as forward sensitivities take them). event_dparam: d(run parameters)/dp after the event
+  // (call it in the forward pass, before the nominal map applies). event_terms, by name: with
+  // lv the adjoint's vehicle part just after the event, lambda_hp = lv^T dh/dp, g_p = dg/dp at
+  // fixed state (0 for a scheduled event) and d(delay)/dp of the event it schedules, from
+  // dparam as it was before the event.
+  struct EventTerms {
+    std::vector<double> lambda_hp, g_p, d_delay;
+  };
+  void event_dparam(double t, std::size_t i, std::span<const double> xv,
+                    std::span<const double> params);
+  EventTerms event_terms(double t, std::size_t i, std::span<const double> xv,
+                         std::span<const double> params,
+                         const std::vector<std::vector<double>>& dparam_before,
+                         std::span<const double> lv) const;
+  // Whether any case parameter is differenced (none: no event terms by parameter).
+  bool has_case_params() const { return !case_.empty(); }
   // DAVE-ML parameters whose variable or table the right-hand side's AD evaluation does not
   // reach at (t, y) — a model a vehicle evaluates once per run, in double (a vehicle file's
   // static models, mass properties) — are differenced instead, between scenarios with the
@@ -64,7 +82,14 @@ class ReverseProducts {
   struct Side {
     const simulator::Scenario* scenario = nullptr;
     models::VehicleRunState run;
+    std::vector<models::VehicleEvent> events;
   };
+  // The perturbed maps at (xv, params +- h dparam) of case parameter j: the vehicle states and
+  // run parameters after the event on either side.
+  void event_sides(double t, std::size_t i, std::size_t j, std::span<const double> xv,
+                   std::span<const double> params, const std::vector<double>& dparam,
+                   std::vector<double>& xa, std::vector<double>& xb, std::vector<double>& pa,
+                   std::vector<double>& pb) const;
   struct CaseParam {
     std::size_t name = 0;
     double h = 0.0;
