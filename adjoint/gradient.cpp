@@ -37,16 +37,16 @@ using solvers::sundials::view;
 // steps from its checkpoint, and the stored Hermite data grows with it.
 constexpr long kCheckpointSteps = 100;
 
-// The backward pass's relative tolerance (at least the forward's): the gradient is wanted to
-// 1e-6, and the adjoint at 1e-10 gives that (adjoint_test) in fewer steps than at the forward's
-// 1e-12.
-constexpr double kBackwardRtol = 1e-10;
+// The backward pass runs at the forward's relative tolerance. At 1e-10 against the forward's
+// 1e-12 (what it ran at before vehicle events were handled) case 13.1's gradients met 1e-6 in
+// two thirds of the steps, but case 17's, over 190 s and its staging, missed forward
+// sensitivities by up to 7e-6 (1e-11: 2e-6; 1e-12: 7e-7; docs/adjoint.md).
 
-// The quadratures' relative tolerance: 100 times below the 1e-6 the gradient is wanted to. At
-// the adjoint's 1e-10 they took 2 490 backward steps on case 13.1 (F16_aero:*, altitude at 20 s),
-// at 1e-8 2 210, with every one of the 744 components within 1e-8 of the largest of a backward
-// pass at rtol 1e-12 either way (docs/adjoint.md). Without the quadratures in the error test
-// (CVodeSetQuadErrConB false) it took 1 580 steps, but 14 components missed that pass by more
+// The quadratures' relative tolerance: 100 times below the 1e-6 the gradient is wanted to. On
+// case 13.1 (F16_aero:*, altitude at 20 s) the backward pass takes 3 160 steps with it, 3 370
+// with the quadratures at the adjoint's 1e-12, and every one of the 744 components stays within
+// 5e-9 of the largest of a pass with both at 1e-12 (docs/adjoint.md). Without the quadratures
+// in the error test (CVodeSetQuadErrConB false) far fewer steps, but components off by more
 // than 1e-6 of themselves and 1e-9 of the largest: their integrands have kinks at the tables'
 // breakpoints, which only the error test makes the steps resolve.
 constexpr double kQuadratureRtol = 1e-8;
@@ -207,8 +207,8 @@ class Cvodes {
     // The adjoint's scale is that of the objective's derivative by the state.
     double scale = 0.0;
     for (const double v : lambda) scale = std::max(scale, std::abs(v));
-    const double rtol_b = std::max(o.rtol, kBackwardRtol);
-    const double atol_b = o.atol * std::max(scale, 1e-300) * rtol_b / o.rtol;
+    const double rtol_b = o.rtol;
+    const double atol_b = o.atol * std::max(scale, 1e-300);
     ok(CVodeSStolerancesB(mem_, which, rtol_b, atol_b), "CVodeSStolerancesB", t1);
     a_b_ = SUNDenseMatrix(len(lambda), len(lambda), ctx);
     ls_b_ = SUNLinSol_Dense(yb.get(), a_b_, ctx);
@@ -219,10 +219,10 @@ class Cvodes {
     const bool quadratures = !q.empty();
     if (quadratures) {
       ok(CVodeQuadInitB(mem_, which, quad_b, qb.get()), "CVodeQuadInitB", t1);
-      // The quadratures' absolute tolerance: 1e-3 of the adjoint's, which is what keeps the
-      // smallest gradient components of case 13.1 within 1e-6 of forward sensitivities; their
-      // relative one kQuadratureRtol.
-      ok(CVodeQuadSStolerancesB(mem_, which, std::max(rtol_b, kQuadratureRtol), 1e-3 * atol_b),
+      // The quadratures' absolute tolerance: 0.1 of the adjoint's, which keeps the smallest
+      // gradient components of case 13.1 within 1e-6 of forward sensitivities; their relative
+      // one kQuadratureRtol.
+      ok(CVodeQuadSStolerancesB(mem_, which, std::max(rtol_b, kQuadratureRtol), 0.1 * atol_b),
          "CVodeQuadSStolerancesB", t1);
       ok(CVodeSetQuadErrConB(mem_, which, SUNTRUE), "CVodeSetQuadErrConB", t1);
     }
