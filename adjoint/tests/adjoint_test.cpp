@@ -167,6 +167,37 @@ TEST(AdjointGradient, Case13p1CaseParametersMatchForwardSensitivities) {
   }
 }
 
+// Case 17 through its vehicle events: stage 1's burnout (a state event: the fuel used reaches
+// the capacity), the staging a coast time later (scheduled) and, for the objectives at 190 s,
+// stage 2 burning. The launch conditions move the trajectory across the events; the coast time
+// moves the staging (the scheduled event's time term, carried back to the burnout that
+// scheduled it) and everything after it.
+TEST(AdjointGradient, Case17AcrossBurnoutAndStagingMatchesForwardSensitivities) {
+  const std::vector<std::string> names = {"initial.euler_deg[1]", "initial.velocity_ned_ft_s[1]",
+                                          "vehicle.coast_time_s", "initial.altitude_m"};
+  const sensitivity::Problem forward = sensitivity::make_problem(case_path("atmos_17"), {}, names);
+  for (const std::string objective :
+       {"bodyAngularRateWrtEi_rad_s_Pitch@100", "altitudeMsl_m@190", "trueAirspeed_m_s@190"}) {
+    SCOPED_TRACE(objective);
+    const GradientProblem p =
+        make_problem(case_path("atmos_17"), {}, objective, names, runner::UnitSystem::si, false);
+    const GradientResult g = gradient(p);
+    EXPECT_GE(g.segments, 2u);
+    const std::vector<double> f = forward_at(forward, p.objective.column, p.objective.time_s);
+    expect_close(names, g.gradient, f, 1e-6, 1e-9);
+  }
+  // The event maps and times by DAVE-ML parameters are not differentiated: refused.
+  const GradientProblem dml = make_problem(case_path("atmos_17"), {}, "altitudeMsl_m@150",
+                                           {"twostage_aero:sref"}, runner::UnitSystem::si, false);
+  try {
+    gradient(dml);
+    ADD_FAILURE() << "a DAVE-ML parameter across case 17's events";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("across the vehicle event"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(AdjointProblem, RefusesBadInput) {
   const auto refused = [](const std::string& objective, const std::vector<std::string>& params,
                           const std::string& needle, bool hold = false) {
