@@ -17,6 +17,8 @@ expect_fail 2 '^gnomon gradient: --objective: give COLUMN@TIME$' -- \
   gradient atmos_09 --params initial.altitude_ft
 expect_fail 2 '^gnomon gradient: --solver radau5: the adjoint is CVODES' -- \
   gradient atmos_09 --objective altitudeMsl_ft@1 --params initial.altitude_ft --solver radau5
+expect_fail 2 '^gnomon gradient: --params twostage_aero:sref: DAVE-ML parameters across the vehicle event stage1_burnout at t = 37\.[0-9]* s are not differentiated' -- \
+  gradient atmos_17 --objective altitudeMsl_m@150 --params twostage_aero:sref
 
 # A result: one line per parameter after the header, the cannonball's drag lowering its apex.
 mkdir -p out
