@@ -114,8 +114,10 @@ TEST(SensitivityFdSlow, Case09) {
 // The steps: runs a step apart also differ by the integrator's error (the lateral columns by
 // 1e-3 of their derivative at 0.1 ft), so they are as large as the response stays smooth
 // (docs/sensitivity.md, "Steps against the runs' own noise"). Fails today at the row 0.1 s after
-// the moved command step, and in a few small columns by the centre of gravity and the initial
-// altitude, where the differences scatter by as much as they miss (docs/sensitivity.md).
+// the moved command step, where the differences converge on the sensitivity as O(h^4) but
+// reach 1e-6 only at steps whose noise fails the rows before the event, and in a few small
+// columns by the centre of gravity and the initial altitude, where the differences scatter by
+// as much as they miss (docs/sensitivity.md, with the step studies run by StepStudy above).
 TEST(SensitivityFdSlow, Case13p1) {
   expect_matches_finite_differences(
       {"atmos_13p1",
@@ -133,7 +135,8 @@ TEST(SensitivityFdSlow, Case13p1) {
 // step 100 times smaller: the launch speed is 0.1 ft/s, and the airspeed, angle of attack and
 // aero force are far from linear over 0.02 ft/s of it, while no integration error limits that
 // row's step. Fails today in three columns by the launch's east speed, by 2e-6 to 3e-6 of the
-// column, where the differences scatter among themselves by as much (docs/sensitivity.md).
+// column, where the differences scatter among themselves by as much and the sensitivities at
+// rtol 1e-12 ... 3e-14 agree to 1e-8 (docs/sensitivity.md).
 TEST(SensitivityFdSlow, Case17) {
   expect_matches_finite_differences({"atmos_17",
                                      {{"vehicle.coast_time_s", 0.3},
