@@ -111,13 +111,16 @@ TEST(SensitivityFdSlow, Case09) {
 // their tolerance and their differences do not converge to 1e-6 (docs/sensitivity.md). With a
 // 5 ft step nothing saturates. The trim converges to 1e-12 instead of 1e-10, because the
 // initial state and the trim feed-forwards reach the check through differences of trims.
+// Every run at rtol 1e-13: at 1e-12 the initial altitude's rudder and aileron columns missed by
+// 2.7 times their allowance, the differences' noise (the sensitivities at 1e-12 ... 3e-14 agree
+// to 7e-11 deg per ft there; the differences at 1e-13 come within 1e-10 of them).
 // The steps: runs a step apart also differ by the integrator's error (the lateral columns by
 // 1e-3 of their derivative at 0.1 ft), so they are as large as the response stays smooth
 // (docs/sensitivity.md, "Steps against the runs' own noise"). Fails today at the row 0.1 s after
 // the moved command step, where the differences converge on the sensitivity as O(h^4) but
 // reach 1e-6 only at steps whose noise fails the rows before the event, and in a few small
-// columns by the centre of gravity and the initial altitude, where the differences scatter by
-// as much as they miss (docs/sensitivity.md, with the step studies run by StepStudy above).
+// columns by the centre of gravity, where the differences scatter by as much as they miss
+// (docs/sensitivity.md, with the step studies run by StepStudy above).
 TEST(SensitivityFdSlow, Case13p1) {
   expect_matches_finite_differences(
       {"atmos_13p1",
@@ -125,7 +128,8 @@ TEST(SensitivityFdSlow, Case13p1) {
         {"event.altitude_step.altitude_command_ft", 0.3},
         {"event.altitude_step.time_s", 0.02},
         {"vehicle.cg_percent_mac", 0.3}},
-       {{"event.altitude_step.altitude_command_ft", "10013.5"}, {"trim.tolerance", "1e-12"}}});
+       {{"event.altitude_step.altitude_command_ft", "10013.5"}, {"trim.tolerance", "1e-12"}},
+       1e-13});
 }
 
 // Case 17 at rtol 1e-13: over 200 s the runs' own error at 1e-12 divided by the steps that keep
