@@ -45,7 +45,8 @@ constexpr long kCheckpointSteps = 100;
 // The quadratures' relative tolerance: 100 times below the 1e-6 the gradient is wanted to. On
 // case 13.1 (F16_aero:*, altitude at 20 s) the backward pass takes 3 160 steps with it, 3 370
 // with the quadratures at the adjoint's 1e-12, and every one of the 744 components stays within
-// 5e-9 of the largest of a pass with both at 1e-12 (docs/adjoint.md). Without the quadratures
+// 5e-9 of the largest of a pass with both at 1e-12 (two small ones by more than 1e-6 of
+// themselves; docs/adjoint.md). Without the quadratures
 // in the error test (CVodeSetQuadErrConB false) far fewer steps, but components off by more
 // than 1e-6 of themselves and 1e-9 of the largest: their integrands have kinks at the tables'
 // breakpoints, which only the error test makes the steps resolve.
