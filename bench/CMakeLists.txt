@@ -30,6 +30,7 @@ add_custom_target(mc_bench
 # Forward sensitivities for 10 parameters of case 13.1 against the plain run (docs/sensitivity.md).
 gnomon_add_bench(sensitivity_bench sensitivity_bench.cpp)
 target_link_libraries(sensitivity_bench PRIVATE gnomon_sensitivity)
+target_compile_definitions(sensitivity_bench PRIVATE GNOMON_BENCH_DIR="${PROJECT_SOURCE_DIR}/bench")
 
 # The F-16 as a vehicle file against the compiled F-16, right-hand side and AD Jacobian (issue 16:
 # at most 1.3 times; README.md, "The F-16 as a vehicle file").

@@ -53,6 +53,8 @@ WHAT = {
     "Sensitivities10ByAD": "case 13.1, the same with 10 parameters whose df/dp is all by AD",
     "PlainRun17": "case 17, one run (200 s, 2001 rows)",
     "Sensitivities10Initial17": "case 17, the same run with forward sensitivities for 10 initial conditions",
+    "PlainRunFile": "case 13.1 flown by vehicles/f16.vehicle (bench/atmos_13p1_file.case), one run",
+    "Sensitivities10File": "the same with forward sensitivities for the 10 parameters (the CG by F16_inertia:vrsPositionOfCM)",
     "Sensitivities10Setup": "case 13.1, building those 10 parameters' 20 perturbed scenarios (trims)",
     "GradientF16Aero": "case 13.1, the gradient of the altitude at 20 s by F16_aero's 744 table points (adjoint)",
 }

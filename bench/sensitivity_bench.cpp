@@ -81,6 +81,48 @@ void Sensitivities10ByAD(benchmark::State& state) {
 }
 BENCHMARK(Sensitivities10ByAD)->Unit(benchmark::kMillisecond);
 
+// Case 13.1 flown by the vehicle-file F-16 (vehicles/f16.vehicle, bench/atmos_13p1_file.case),
+// with the same 10 parameters, the CG now the inertia model's DAVE-ML constant.
+const std::string& file_case() {
+  static const std::string path = std::string(GNOMON_BENCH_DIR) + "/atmos_13p1_file.case";
+  return path;
+}
+
+const std::vector<std::string>& ten_file_parameters() {
+  static const std::vector<std::string> p = [] {
+    std::vector<std::string> q = ten_parameters();
+    for (std::string& name : q) {
+      if (name == "vehicle.cg_percent_mac") name = "F16_inertia:vrsPositionOfCM";
+    }
+    return q;
+  }();
+  return p;
+}
+
+void PlainRunFile(benchmark::State& state) {
+  const gnomon::simulator::Scenario sc = gnomon::runner::load_case(file_case());
+  for (auto _ : state) {
+    std::size_t rows = 0;
+    const auto r = gnomon::simulator::run(sc, [&](std::span<const double>) { ++rows; });
+    benchmark::DoNotOptimize(rows);
+    count(state, r.result.stats);
+  }
+}
+BENCHMARK(PlainRunFile)->Unit(benchmark::kMillisecond);
+
+void Sensitivities10File(benchmark::State& state) {
+  const gnomon::sensitivity::Problem p =
+      gnomon::sensitivity::make_problem(file_case(), {}, ten_file_parameters());
+  for (auto _ : state) {
+    std::size_t rows = 0;
+    const auto r = gnomon::sensitivity::run(
+        p, [&](std::span<const double>, std::span<const double>) { ++rows; });
+    benchmark::DoNotOptimize(rows);
+    count(state, r.run.result.stats);
+  }
+}
+BENCHMARK(Sensitivities10File)->Unit(benchmark::kMillisecond);
+
 // What a user waits for besides the run: the case read and trimmed 21 times.
 void Sensitivities10Setup(benchmark::State& state) {
   const std::string path = gnomon::runner::resolve_case_path("atmos_13p1");

@@ -22,7 +22,10 @@ double trajectory_step(double t) {
 }  // namespace
 
 Tangent::Tangent(const Problem& problem, const models::VehicleRunState& run)
-    : sc_(problem.nominal), run_(run) {
+    : sc_(problem.nominal),
+      run_(run),
+      error_control_(problem.error_control),
+      tolerance_factor_(problem.tolerance_factor) {
   const models::Vehicle& vehicle = *sc_.vehicle;
   n_ = eom::state_size(sc_.environment, vehicle);
   nv_ = vehicle.num_vehicle_states();
@@ -80,6 +83,8 @@ simulator::SensitivityRun Tangent::make_run(std::span<const double> y0) {
   simulator::SensitivityRun r;
   solvers::SensitivitySystem& ss = r.system;
   ss.num_params = params_.size();
+  ss.error_control = error_control_;
+  ss.tolerance_factor = tolerance_factor_;
   ss.s0.resize(n_ * params_.size());
   ss.scale.resize(params_.size());
   for (std::size_t j = 0; j < params_.size(); ++j) {

@@ -121,6 +121,8 @@ class Tangent {
 
   const simulator::Scenario& sc_;
   const models::VehicleRunState& run_;
+  bool error_control_ = true;
+  double tolerance_factor_ = 1.0;
   std::size_t n_ = 0;
   std::size_t nv_ = 0;  // vehicle states
   std::size_t columns_ = 0;

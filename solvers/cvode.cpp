@@ -66,8 +66,9 @@ class CvodeIntegrator final : public sundials::Adapter {
   }
 
   // Staggered: the sensitivities are corrected after the state with the same Newton matrix.
-  // Their errors take part in the step-size control (SensErrCon), so they are as accurate as
-  // the state; their absolute tolerances are atol / scale_j (EEtolerances with pbar = scale).
+  // Their errors take part in the step-size control (SensErrCon) unless the system says not;
+  // their tolerances are the state's times SensitivitySystem::tolerance_factor, the absolute
+  // ones divided by scale_j (EEtolerances with pbar = scale when the factor is 1).
   void init_sensitivities(double t0) {
     const SensitivitySystem& ss = callbacks_.system().sensitivity;
     const std::size_t n = callbacks_.system().size;
@@ -83,8 +84,18 @@ class CvodeIntegrator final : public sundials::Adapter {
     scale_ = ss.scale;
     scale_.resize(ss.num_params, 1.0);
     ok(CVodeSetSensParams(mem_, nullptr, scale_.data(), nullptr), "CVodeSetSensParams", t0);
-    ok(CVodeSensEEtolerances(mem_), "CVodeSensEEtolerances", t0);
-    ok(CVodeSetSensErrCon(mem_, SUNTRUE), "CVodeSetSensErrCon", t0);
+    if (ss.tolerance_factor == 1.0) {
+      ok(CVodeSensEEtolerances(mem_), "CVodeSensEEtolerances", t0);
+    } else {
+      const IntegratorOptions& o = options();
+      abstol_s_.resize(ss.num_params);
+      for (std::size_t j = 0; j < ss.num_params; ++j) {
+        abstol_s_[j] = o.atol * ss.tolerance_factor / scale_[j];
+      }
+      ok(CVodeSensSStolerances(mem_, o.rtol * ss.tolerance_factor, abstol_s_.data()),
+         "CVodeSensSStolerances", t0);
+    }
+    ok(CVodeSetSensErrCon(mem_, ss.error_control ? SUNTRUE : SUNFALSE), "CVodeSetSensErrCon", t0);
   }
 
   void restart(double t) override {
@@ -178,6 +189,7 @@ class CvodeIntegrator final : public sundials::Adapter {
   std::unique_ptr<sundials::VectorArray> sens_;
   std::unique_ptr<sundials::VectorArray> dense_sens_;
   std::vector<double> scale_;
+  std::vector<double> abstol_s_;
 };
 
 }  // namespace

@@ -99,8 +99,8 @@ class IdaIntegrator final : public sundials::Adapter {
     need_ic_ = true;
   }
 
-  // Staggered, with the sensitivities' errors in the step control and tolerances atol / scale_j,
-  // as the CVODE adapter; IDACalcIC makes their initial values consistent with the state's.
+  // Staggered, with the sensitivities' errors in the step control (SensitivitySystem says how,
+  // as for the CVODE adapter); IDACalcIC makes their initial values consistent with the state's.
   void init_sensitivities(double t0) {
     const SensitivitySystem& ss = callbacks_.system().sensitivity;
     if (ss.s0.size() != n_ * ss.num_params) {
@@ -117,8 +117,18 @@ class IdaIntegrator final : public sundials::Adapter {
     scale_ = ss.scale;
     scale_.resize(ss.num_params, 1.0);
     ok(IDASetSensParams(mem_, nullptr, scale_.data(), nullptr), "IDASetSensParams", t0);
-    ok(IDASensEEtolerances(mem_), "IDASensEEtolerances", t0);
-    ok(IDASetSensErrCon(mem_, SUNTRUE), "IDASetSensErrCon", t0);
+    if (ss.tolerance_factor == 1.0) {
+      ok(IDASensEEtolerances(mem_), "IDASensEEtolerances", t0);
+    } else {
+      const IntegratorOptions& o = options();
+      abstol_s_.resize(ss.num_params);
+      for (std::size_t j = 0; j < ss.num_params; ++j) {
+        abstol_s_[j] = o.atol * ss.tolerance_factor / scale_[j];
+      }
+      ok(IDASensSStolerances(mem_, o.rtol * ss.tolerance_factor, abstol_s_.data()),
+         "IDASensSStolerances", t0);
+    }
+    ok(IDASetSensErrCon(mem_, ss.error_control ? SUNTRUE : SUNFALSE), "IDASetSensErrCon", t0);
   }
 
   void require_sensitivities() const {
@@ -364,6 +374,7 @@ class IdaIntegrator final : public sundials::Adapter {
   bool need_ic_ = true;
   std::unique_ptr<ida::DaeSensitivities> sens_;  // when the system has sensitivities
   std::vector<double> scale_;
+  std::vector<double> abstol_s_;
 
   std::vector<double> y_ode_, f_;
   Eigen::MatrixXd dfdy_;

@@ -32,6 +32,14 @@ struct SensitivitySystem {
   // |p_j| or another scale of parameter j: the sensitivities' absolute tolerance is
   // atol / scale_j (CVodeSensEEtolerances). Empty: 1 for all.
   std::vector<double> scale;
+  // Whether the sensitivities' local errors take part in the step-size control
+  // (CVodeSetSensErrCon, IDASetSensErrCon). Off, the steps are the state's alone and the
+  // sensitivities are as accurate as those steps make them (docs/sensitivity.md measures how
+  // accurate).
+  bool error_control = true;
+  // The sensitivities' tolerances are the state's times this: relative rtol x factor, absolute
+  // atol x factor / scale_j.
+  double tolerance_factor = 1.0;
 };
 
 // y' = f(t, y), optionally with an exact Jacobian and root (event) functions.

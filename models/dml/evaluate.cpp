@@ -1,6 +1,7 @@
 // The evaluator: walks the compiled steps in dependency order. For double it allocates
 // nothing; for AD every value carries one derivative vector of a common length.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -640,9 +641,12 @@ void evaluate_impl(const Model::Impl& m, std::vector<T>& values, const Perturbed
     }
   }
   if constexpr (kPerturbed) perturb_inputs(m, values, pert, ctx);
+  // The operand stack lives on the machine stack when it fits (every bundled model's does), so
+  // that an evaluation allocates nothing, AD included (the sensitivity and Jacobian passes run
+  // it every right-hand side): 65 AD values are some 18 KB.
   const std::uint32_t slots = p.max_stack + kSpill;
+  constexpr std::uint32_t kStack = 64 + kSpill;
   if constexpr (kIsDouble<T>) {
-    constexpr std::uint32_t kStack = 64 + kSpill;
     if (slots <= kStack) {
       double stack[kStack];
       run_steps<T, kPerturbed>(p, values, stack, ctx, pert);
@@ -651,8 +655,14 @@ void evaluate_impl(const Model::Impl& m, std::vector<T>& values, const Perturbed
       run_steps<T, kPerturbed>(p, values, stack.data(), ctx, pert);
     }
   } else {
-    std::vector<T> stack(slots, constant<T>(0.0, ctx));
-    run_steps<T, kPerturbed>(p, values, stack.data(), ctx, pert);
+    if (slots <= kStack) {
+      std::array<T, kStack> stack;
+      std::fill(stack.begin(), stack.begin() + slots, constant<T>(0.0, ctx));
+      run_steps<T, kPerturbed>(p, values, stack.data(), ctx, pert);
+    } else {
+      std::vector<T> stack(slots, constant<T>(0.0, ctx));
+      run_steps<T, kPerturbed>(p, values, stack.data(), ctx, pert);
+    }
   }
 }
 

@@ -46,10 +46,13 @@ constexpr QuantityInfo kQuantities[] = {
 };
 static_assert(std::size(kQuantities) == kQuantityCount);
 
-// The double right-hand side's work vectors, one per model; one per run.
+// The right-hand side's work vectors, one per model; one per run. The AD ones are refilled from
+// the double values (a static model's) or the start values at every AD pass, and kept here so
+// that the pass allocates nothing (AD values hold their derivatives in place).
 struct ComposedScratch final : VehicleScratch {
   std::vector<std::vector<double>> values;
   std::vector<double> rates;  // for extra_columns
+  std::vector<std::vector<AD>> ad_values;
 };
 
 template <class T>
@@ -94,6 +97,16 @@ struct ComposedVehicle::Work {
   bool has_rate_ecef = false;
   Vec3<T> rate_ecef = Vec3<T>::Zero();
 };
+
+std::vector<std::vector<AD>>& ComposedVehicle::ad_work(const VehicleRunState& run) const {
+  auto& scratch = static_cast<ComposedScratch&>(*run.scratch);
+  for (std::size_t m = 0; m < models_.size(); ++m) {
+    const std::vector<double>& from = models_[m].is_static ? scratch.values[m] : models_[m].start;
+    std::vector<AD>& to = scratch.ad_values[m];
+    for (std::size_t k = 0; k < from.size(); ++k) to[k] = AD(from[k]);
+  }
+  return scratch.ad_values;
+}
 
 template <class T>
 T ComposedVehicle::read(const BoundSource& s, const Work<T>& w) const {
@@ -196,19 +209,12 @@ MassProperties<T> ComposedVehicle::read_mass(const Work<T>& w) const {
 template <class T>
 void ComposedVehicle::compute(const FlightCondition<T>& fc, VehicleLoads<T>& out) const {
   std::vector<std::vector<T>>* values = nullptr;
-  std::vector<std::vector<T>> local;
   Eigen::Index n = 0;
   if constexpr (std::is_same_v<T, double>) {
     values = &static_cast<ComposedScratch&>(*fc.run->scratch).values;
   } else {
     n = fc.position.altitude_m.derivatives().size();
-    const auto& scratch = static_cast<const ComposedScratch&>(*fc.run->scratch);
-    local.resize(models_.size());
-    for (std::size_t m = 0; m < models_.size(); ++m) {
-      const std::vector<double>& from = models_[m].is_static ? scratch.values[m] : models_[m].start;
-      local[m].assign(from.begin(), from.end());
-    }
-    values = &local;
+    values = &ad_work(*fc.run);
   }
   Work<T> w{values, fc.vehicle_states, fc.run->parameters, &fc, n, fc.run};
   if (reads_rate_ecef_) {
@@ -288,17 +294,10 @@ Vec3<T> ComposedVehicle::cm_shift(std::span<const T> states, const VehicleRunSta
   }();
   if (!cm_moves_) return Vec3<T>(constant<T>(0.0, n), constant<T>(0.0, n), constant<T>(0.0, n));
   std::vector<std::vector<T>>* values = nullptr;
-  std::vector<std::vector<T>> local;
   if constexpr (std::is_same_v<T, double>) {
     values = &static_cast<ComposedScratch&>(*run.scratch).values;
   } else {
-    const auto& scratch = static_cast<const ComposedScratch&>(*run.scratch);
-    local.resize(models_.size());
-    for (std::size_t m = 0; m < models_.size(); ++m) {
-      const std::vector<double>& from = models_[m].is_static ? scratch.values[m] : models_[m].start;
-      local[m].assign(from.begin(), from.end());
-    }
-    values = &local;
+    values = &ad_work(run);
   }
   Work<T> w{values, states, run.parameters, nullptr, n, &run};
   run_models(w, mass_order_, &run);
@@ -391,7 +390,10 @@ void ComposedVehicle::check_parameter(std::size_t index, double value_si) const 
 
 std::unique_ptr<VehicleScratch> ComposedVehicle::make_scratch() const {
   auto s = std::make_unique<ComposedScratch>();
-  for (const BoundModel& m : models_) s->values.push_back(m.is_static ? m.loaded : m.start);
+  for (const BoundModel& m : models_) {
+    s->values.push_back(m.is_static ? m.loaded : m.start);
+    s->ad_values.emplace_back(m.start.size());
+  }
   s->rates.assign(states_.size(), 0.0);
   return s;
 }

@@ -206,6 +206,9 @@ class ComposedVehicle : public VehicleBase<ComposedVehicle> {
 
   template <class T>
   struct Work;
+  // The run's AD work vectors, every model's variables at its start values (a static model's
+  // at the run's own evaluation of it): per run, so that an AD pass allocates nothing.
+  std::vector<std::vector<AD>>& ad_work(const VehicleRunState& run) const;
   template <class T>
   T read(const BoundSource& s, const Work<T>& w) const;
   // A model source in its model's own unit.
@@ -231,6 +234,7 @@ class ComposedVehicle : public VehicleBase<ComposedVehicle> {
   std::vector<std::size_t> mass_order_;  // those the mass properties need
   std::vector<std::size_t> static_order_;
   std::vector<std::size_t> state_order_;  // non-static models no signal reaches (event notes)
+
   std::array<BoundSource, kQuantityCount> quantities_{};
   bool reads_rate_ecef_ = false;  // a model input is a bodyAngularRateWrtEcef_* signal
   bool has_aero_ = false;         // coefficients

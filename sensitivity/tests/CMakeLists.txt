@@ -18,3 +18,14 @@ add_executable(sensitivity_covariance_mc_slow_test covariance_mc_slow_test.cpp)
 target_link_libraries(sensitivity_covariance_mc_slow_test PRIVATE gnomon_sensitivity GTest::gtest_main)
 target_include_directories(sensitivity_covariance_mc_slow_test PRIVATE ${GNOMON_SOURCE_DIR})
 gtest_discover_tests(sensitivity_covariance_mc_slow_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)
+
+add_executable(sensitivity_error_control_test error_control_test.cpp)
+target_link_libraries(sensitivity_error_control_test PRIVATE gnomon_sensitivity GTest::gtest_main)
+target_include_directories(sensitivity_error_control_test PRIVATE ${GNOMON_SOURCE_DIR})
+gtest_discover_tests(sensitivity_error_control_test DISCOVERY_TIMEOUT 60)
+
+# Replaces the global operator new to count allocations: a binary of its own.
+add_executable(sensitivity_no_allocation_test no_allocation_test.cpp)
+target_link_libraries(sensitivity_no_allocation_test PRIVATE gnomon_sensitivity GTest::gtest_main)
+target_include_directories(sensitivity_no_allocation_test PRIVATE ${GNOMON_SOURCE_DIR})
+gtest_discover_tests(sensitivity_no_allocation_test DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,164 @@
+// The sensitivities' tolerances (docs/sensitivity.md, Cost): CVODES controls their local errors
+// with tolerances a factor Problem::tolerance_factor looser than the state's. These tests hold
+// that default to what the docs claim: against a run whose sensitivity tolerances are 10 times
+// tighter than the state's, every column of case 17 within 1e-7 of its scale, and case 13.1's
+// within 5e-7 for the parameters whose sensitivities converge with the tolerance at all.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "scenario/scenario_builder.hpp"
+#include "sensitivity/run.hpp"
+
+namespace gnomon::sensitivity {
+namespace {
+
+struct Rows {
+  std::vector<std::vector<double>> values, derivatives;
+  long steps = 0;
+};
+
+Rows rows_of(const Problem& p) {
+  Rows r;
+  r.steps = run(p, [&](std::span<const double> row, std::span<const double> d) {
+              r.values.emplace_back(row.begin(), row.end());
+              r.derivatives.emplace_back(d.begin(), d.end());
+            }).run.result.stats.steps;
+  return r;
+}
+
+// The components of one vector (..._X/_Y/_Z, _L/_M/_N, _Yaw/_Pitch/_Roll) share a scale.
+std::string vector_of(const std::string& column) {
+  const auto k = column.find_last_of('_');
+  if (k == std::string::npos) return column;
+  const std::string suffix = column.substr(k + 1);
+  for (const char* c : {"X", "Y", "Z", "L", "M", "N", "Yaw", "Pitch", "Roll"}) {
+    if (suffix == c) return column.substr(0, k);
+  }
+  return column;
+}
+
+// Per parameter, the largest difference between `a` and the reference `ref` over every row and
+// column, relative to the column's scale: the largest derivative of its vector in `ref`, with a
+// floor of 1e-2 of the vector's values (so 1e-9 of them at the 1e-7 these tests allow), for
+// columns that are zero.
+struct Worst {
+  double ratio = 0.0;
+  std::string column;
+};
+std::vector<Worst> worst_differences(const Problem& p, const Rows& ref, const Rows& a) {
+  const auto names =
+      runner::column_names(runner::UnitSystem::si, p.nominal.vehicle->extra_column_names());
+  const std::size_t columns = names.size();
+  std::vector<Worst> out(p.parameters.size());
+  for (std::size_t j = 0; j < p.parameters.size(); ++j) {
+    for (std::size_t c = 0; c < columns; ++c) {
+      double scale = 0.0, value_scale = 1.0, err = 0.0;
+      for (std::size_t o = 0; o < columns; ++o) {
+        if (vector_of(names[o]) != vector_of(names[c])) continue;
+        for (const auto& r : ref.derivatives) scale = std::max(scale, std::abs(r[j * columns + o]));
+        for (const auto& r : ref.values) value_scale = std::max(value_scale, std::abs(r[o]));
+      }
+      for (std::size_t k = 0; k < ref.derivatives.size() && k < a.derivatives.size(); ++k) {
+        err = std::max(
+            err, std::abs(ref.derivatives[k][j * columns + c] - a.derivatives[k][j * columns + c]));
+      }
+      const double ratio = err / std::max(scale, 1e-2 * value_scale);
+      if (ratio >= out[j].ratio) out[j] = {ratio, names[c]};
+    }
+  }
+  return out;
+}
+
+// Case 13.1 with the FD check's 0.5 ft step (fd_slow_test.cpp): the bundled 100 ft step
+// saturates the elevator and throttle, whose limiters the sensitivities do not see, and there
+// the sensitivities depend on the step sequence at any tolerance (docs/sensitivity.md, "What
+// is not differentiated").
+const std::vector<runner::Override>& case13p1_base() {
+  static const std::vector<runner::Override> b = {
+      {"event.altitude_step.altitude_command_ft", "10013.5"}, {"trim.tolerance", "1e-12"}};
+  return b;
+}
+
+const std::vector<std::string>& case13p1_parameters() {
+  static const std::vector<std::string> p = {
+      "initial.altitude_ft",    "initial.euler_deg[0]",
+      "initial.euler_deg[2]",   "initial.body_rate_deg_s[0]",
+      "vehicle.cg_percent_mac", "event.altitude_step.altitude_command_ft"};
+  return p;
+}
+
+const std::vector<std::string>& case17_parameters() {
+  static const std::vector<std::string> p = {"vehicle.coast_time_s", "initial.euler_deg[1]",
+                                             "initial.velocity_ned_ft_s[1]", "initial.altitude_m"};
+  return p;
+}
+
+void expect_default_within(const std::string& case_id, const std::vector<runner::Override>& base,
+                           const std::vector<std::string>& params, double allowed) {
+  Problem p = make_problem(runner::resolve_case_path(case_id), base, params);
+  const Rows by_default = rows_of(p);
+  p.tolerance_factor = 0.1;
+  const Rows tighter = rows_of(p);
+  ASSERT_EQ(by_default.derivatives.size(), tighter.derivatives.size());
+  const std::vector<Worst> w = worst_differences(p, tighter, by_default);
+  for (std::size_t j = 0; j < params.size(); ++j) {
+    EXPECT_LE(w[j].ratio, allowed)
+        << case_id << ": d(" << w[j].column << ")/d(" << params[j] << ")";
+  }
+}
+
+TEST(SensitivityTolerances, DefaultAgreesWithTighterOnCase17) {
+  expect_default_within("atmos_17", {}, case17_parameters(), 1e-7);
+}
+
+TEST(SensitivityTolerances, DefaultAgreesWithTighterOnCase13p1) {
+  expect_default_within("atmos_13p1", case13p1_base(), case13p1_parameters(), 5e-7);
+}
+
+// The measurement behind docs/sensitivity.md's table of tolerance factors (steps and the worst
+// difference per parameter against the factor 0.1), not a check:
+//   build/sensitivity/tests/sensitivity_error_control_test --gtest_also_run_disabled_tests
+//       --gtest_filter='SensitivityTolerances.DISABLED_*'
+// "off" is CVodeSetSensErrCon(false): the steps are the state's alone.
+TEST(SensitivityTolerances, DISABLED_StepsAndDifferencesByFactor) {
+  struct Case {
+    std::string id;
+    std::vector<runner::Override> base;
+    std::vector<std::string> params;
+  };
+  std::vector<std::string> all13 = case13p1_parameters();
+  for (const char* extra :
+       {"initial.velocity_ned_ft_s[0]", "event.altitude_step.time_s", "F16_aero:cm"}) {
+    all13.emplace_back(extra);
+  }
+  for (const Case& c : {Case{"atmos_13p1", case13p1_base(), all13}, Case{"atmos_13p1", {}, all13},
+                        Case{"atmos_17", {}, case17_parameters()}}) {
+    Problem p = make_problem(runner::resolve_case_path(c.id), c.base, c.params);
+    p.tolerance_factor = 0.1;
+    const Rows ref = rows_of(p);
+    std::printf("%s%s, reference (factor 0.1) %ld steps; parameters:", c.id.c_str(),
+                c.base.empty() ? " as bundled" : " with a 0.5 ft step", ref.steps);
+    for (const std::string& name : c.params) std::printf(" %s", name.c_str());
+    std::printf("\n");
+    for (double f : {0.0, 1.0, 10.0, 100.0, 1e3, 1e4}) {
+      p.error_control = f > 0.0;
+      p.tolerance_factor = f > 0.0 ? f : 1.0;
+      const Rows r = rows_of(p);
+      if (f > 0.0) {
+        std::printf("  factor %-6g %6ld steps:", f, r.steps);
+      } else {
+        std::printf("  off          %6ld steps:", r.steps);
+      }
+      for (const Worst& w : worst_differences(p, ref, r)) std::printf(" %.1e", w.ratio);
+      std::printf("\n");
+    }
+  }
+}
+
+}  // namespace
+}  // namespace gnomon::sensitivity
