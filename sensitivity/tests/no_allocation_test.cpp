@@ -12,6 +12,12 @@
 #include "scenario/scenario_builder.hpp"
 #include "sensitivity/tangent.hpp"
 
+// These replace the global operator new and delete, so malloc and free do pair; GCC, seeing
+// both inlined, cannot tell.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+
 namespace {
 std::atomic<bool> counting{false};
 std::atomic<long> allocations{0};
@@ -47,6 +53,13 @@ long allocations_of(F f) {
 // sets its control parameters, so that a sensitivity by the initial altitude reaches f through
 // them (the parameters' tangents) as well as through the state.
 constexpr const char* kCase = "navion_glide";
+
+TEST(SensitivityNoAllocation, TheCounterCounts) {
+  std::vector<std::vector<double>*> kept;
+  kept.reserve(2);
+  EXPECT_EQ(allocations_of([&] { kept.push_back(new std::vector<double>(8)); }), 2);
+  for (auto* v : kept) delete v;
+}
 
 TEST(SensitivityNoAllocation, ComposedVehicleAdRightHandSide) {
   const simulator::Scenario sc = runner::load_case(kCase);
