@@ -1,10 +1,13 @@
-// evaluate<double> must not allocate: it runs inside every right-hand-side call. Counted by
-// replacing the global operator new for this test binary.
+// evaluate must not allocate, for double and AD alike: it runs inside every right-hand-side call
+// and every AD pass (Jacobians, sensitivities). Counted by replacing the global operator new for
+// this test binary.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cstdlib>
 #include <new>
+#include <type_traits>
+#include <vector>
 
 #include "models/dml/tests/model_runner.hpp"
 #include "tests/support/count_allocations.hpp"
@@ -12,9 +15,13 @@
 namespace gnomon::dml {
 namespace {
 
+template <class T>
 long allocations_during_evaluate(const char* file) {
   const Model m = Model::load(test::data_file(file));
-  std::vector<double> v = m.initial_values<double>();
+  std::vector<T> v = m.initial_values<T>();
+  if constexpr (!std::is_same_v<T, double>) {
+    for (T& x : v) x.derivatives() = Derivatives::Ones(8);  // 8 directions, as a pass seeds
+  }
   m.evaluate(v);  // warm
   const long before = gnomon::test::allocations();
   for (int i = 0; i < 10; ++i) m.evaluate(v);
@@ -22,18 +29,23 @@ long allocations_during_evaluate(const char* file) {
 }
 
 TEST(Allocation, DoubleEvaluationAllocatesNothing) {
-  EXPECT_EQ(allocations_during_evaluate("F16_aero.dml"), 0);
-  EXPECT_EQ(allocations_during_evaluate("F16_gnc.dml"), 0);
-  EXPECT_EQ(allocations_during_evaluate("twostage_inertia.dml"), 0);
+  EXPECT_EQ(allocations_during_evaluate<double>("F16_aero.dml"), 0);
+  EXPECT_EQ(allocations_during_evaluate<double>("F16_gnc.dml"), 0);
+  EXPECT_EQ(allocations_during_evaluate<double>("twostage_inertia.dml"), 0);
+}
+
+TEST(Allocation, AdEvaluationAllocatesNothing) {
+  EXPECT_EQ(allocations_during_evaluate<AD>("F16_aero.dml"), 0);
+  EXPECT_EQ(allocations_during_evaluate<AD>("F16_gnc.dml"), 0);
+  EXPECT_EQ(allocations_during_evaluate<AD>("twostage_inertia.dml"), 0);
 }
 
 TEST(Allocation, CounterSeesAllocations) {
-  // The AD path does allocate; if this reads 0 the counter is not wired in.
-  const Model m = Model::load(test::data_file("F16_aero.dml"));
-  std::vector<AD> v = m.initial_values<AD>();
+  // If this reads 0 the counter is not wired in.
   const long before = gnomon::test::allocations();
-  m.evaluate(v);
+  auto* kept = new std::vector<double>(16);
   EXPECT_GT(gnomon::test::allocations() - before, 0);
+  delete kept;
 }
 
 }  // namespace
