@@ -23,7 +23,10 @@ std::string case_path(const std::string& id) {
 }
 
 // The row of a forward-sensitivity run at time t: d(column)/dp_j, SI per the parameter's unit.
-std::vector<double> forward_at(const sensitivity::Problem& problem, std::size_t column, double t) {
+// As the reference, the sensitivities' error control runs at the state's own tolerances, not
+// at the default's ten times looser ones (sensitivity::Problem::tolerance_factor).
+std::vector<double> forward_at(sensitivity::Problem problem, std::size_t column, double t) {
+  problem.tolerance_factor = 1.0;
   std::vector<double> out;
   const std::size_t columns = simulator::num_output_columns(*problem.nominal.vehicle);
   sensitivity::run(problem, [&](std::span<const double> row, std::span<const double> d) {
