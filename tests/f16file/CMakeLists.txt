@@ -17,3 +17,8 @@ add_test(NAME f16file.cli.level_trim_keys COMMAND sh -c
   "$<TARGET_FILE:gnomon> run ${CMAKE_CURRENT_SOURCE_DIR}/data/atmos_11_file.case --set trim.airspeed_kt=300 -o ${CMAKE_CURRENT_BINARY_DIR}/level_trim_keys.csv 2>&1; test $? -eq 2")
 set_tests_properties(f16file.cli.level_trim_keys PROPERTIES PASS_REGULAR_EXPRESSION
   "atmos_11_file\\.case:[0-9]+: \\[trim\\]: f16 trims for level flight at the initial point .*only tolerance and max_iterations apply")
+
+# The tool that recorded data/compiled_f16_reference.txt (see its header); not a test.
+add_executable(f16_record_reference record_reference.cpp)
+target_link_libraries(f16_record_reference PRIVATE gnomon_scenario gnomon_linearize)
+target_include_directories(f16_record_reference PRIVATE ${PROJECT_SOURCE_DIR})
