@@ -1,5 +1,6 @@
 // f16_record_reference: writes what the bundled F-16 cases fly to, at full precision (%.17g),
-// in the format tests/f16file/f16_file_test.cpp reads (tests/f16file/data/README.md).
+// in the format tests/f16file/f16_file_test.cpp reads (described in the header of
+// tests/f16file/data/compiled_f16_reference.txt).
 //
 // It produced tests/f16file/data/compiled_f16_reference.txt at the last commit where the bundled
 // cases flew the compiled F-16 (`type = f16`, models/vehicles/f16.cpp), before that code was
@@ -7,7 +8,7 @@
 // against the file F-16 and committing the result would make the test compare the file F-16
 // with itself: the reference file is history, not something to regenerate.
 //
-// usage: f16_record_reference CASE... > FILE    (CASE an id as `gnomon list` prints it)
+// usage: f16_record_reference CASE... > FILE    (CASE an id as `gnomon list` prints it, or a path)
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -35,7 +36,7 @@ void record(const std::string& id) {
   namespace runner = gnomon::runner;
   namespace linearize = gnomon::linearize;
   const Scenario sc = runner::load_case(id);
-  std::printf("case %s\n", id.c_str());
+  std::printf("case %s\n", sc.id.c_str());
   if (sc.trim) {
     std::printf("trim pitch_rad %.17g\n", sc.trim->pitch_rad);
     std::printf("trim long_stick %.17g\n", sc.trim->long_stick);
@@ -44,7 +45,8 @@ void record(const std::string& id) {
   const gnomon::validation::Table table = runner::run_to_table(sc);
   for (std::size_t i = 0; i < table.names.size(); ++i)
     std::printf("final %s %.17g\n", table.names[i].c_str(), table.columns[i].back());
-  if (!sc.reference_id.empty()) {
+  // Only NASA's cases have participants to score against.
+  if (sc.reference_id.rfind("atmos_", 0) == 0) {
     const gnomon::validation::Report report =
         gnomon::validation::compare(sc.reference_id, table, runner::participants(sc.reference_id));
     for (const auto& c : report.columns)
