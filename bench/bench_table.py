@@ -27,11 +27,8 @@ WHAT = {
     "F16AeroAD": "F16_aero, one full evaluation with AD",
     "LargeLoadCompileCheck": "generated 1.57 MB aero database: load, compile and check",
     "LargeEvaluate": "generated 1.57 MB aero database (357 variables, 170 tables), one evaluation",
-    "Rhs/compiled_atmos_11": "right-hand side, compiled F-16 (models/vehicles/f16.cpp), case 11",
     "Rhs/file_atmos_11": "right-hand side, vehicles/f16.vehicle, case 11",
-    "Rhs/compiled_atmos_13p1": "right-hand side, compiled F-16, SAS and autopilot (case 13.1)",
     "Rhs/file_atmos_13p1": "right-hand side, vehicles/f16.vehicle, SAS and autopilot (case 13.1)",
-    "JacobianAD/compiled_atmos_13p1": "Jacobian (AD), compiled F-16, case 13.1",
     "JacobianAD/file_atmos_13p1": "Jacobian (AD), vehicles/f16.vehicle, case 13.1",
     "Rhs/sphere_atmos_06": "right-hand side, sphere (case 6)",
     "Rhs/cannonball_atmos_09": "right-hand side, cannonball (case 9)",
@@ -82,19 +79,11 @@ def main():
     out = subprocess.run(command, check=True, capture_output=True, text=True).stdout
     print("| benchmark | what | CPU time per call (median of 5) |")
     print("|---|---|---|")
-    medians = {}
     for b in json.loads(out)["benchmarks"]:
         if b.get("aggregate_name") != "median":
             continue
         name = b["run_name"]
-        medians[name] = b["cpu_time"] * SCALE[b["time_unit"]]
         print(f"| `{name}` | {WHAT.get(name, name)} | {microseconds(b['cpu_time'], b['time_unit'])} |")
-    # f16_file_bench: each vehicle-file row over its compiled twin (the issue-16 bar is 1.3).
-    for name, t in medians.items():
-        twin = name.replace("/file_", "/compiled_")
-        if twin != name and twin in medians:
-            print(f"| `{name}` / `{twin}` | cost of the vehicle file over the compiled F-16 "
-                  f"| {t / medians[twin]:.2f}x |")
 
 
 if __name__ == "__main__":

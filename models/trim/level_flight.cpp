@@ -344,6 +344,18 @@ TrimEvaluation evaluate_level(const eom::Environment& env, const models::Vehicle
 
 }  // namespace
 
+TrimEvaluation evaluate_level_trim(const eom::Environment& env, const models::Vehicle& vehicle,
+                                   std::span<const double> parameters,
+                                   const eom::InitialCondition& ic, const Eigen::Vector3d& x,
+                                   const models::Perturbations& perturbations) {
+  const models::TrimDeclaration d = vehicle.trim_declaration();
+  if (!d.level || d.controls.size() != 2) {
+    throw TrimError("trim: vehicle " + vehicle.name() + " declares no level trim");
+  }
+  std::vector<double> signal_values;
+  return evaluate_level(env, vehicle, d, parameters, ic, x, perturbations, signal_values);
+}
+
 LevelFlightTrim trim_level_flight(const eom::Environment& env, const models::Vehicle& vehicle,
                                   std::span<const double> parameters,
                                   const eom::InitialCondition& ic, const TrimOptions& o,

@@ -94,4 +94,11 @@ TrimEvaluation evaluate_trim(const eom::Environment& env, const models::F16& f16
                              double pitch_rad, double long_stick, double throttle,
                              const models::Perturbations& perturbations = {});
 
+// The level trim's residual and Jacobian for a vehicle that declares it, at x = (pitch, its
+// first control, its second control), the "during" settings held; exposed for tests.
+TrimEvaluation evaluate_level_trim(const eom::Environment& env, const models::Vehicle& vehicle,
+                                   std::span<const double> parameters,
+                                   const eom::InitialCondition& ic, const Eigen::Vector3d& x,
+                                   const models::Perturbations& perturbations = {});
+
 }  // namespace gnomon::trim

@@ -21,4 +21,4 @@ set_tests_properties(f16.cli.trim_case11 PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME f16.cli.no_trim COMMAND sh -c
   "$<TARGET_FILE:gnomon> run ${CMAKE_CURRENT_SOURCE_DIR}/data/no_trim_60fps.case -o ${CMAKE_CURRENT_BINARY_DIR}/no_trim.csv 2>&1; test $? -eq 2")
 set_tests_properties(f16.cli.no_trim PROPERTIES PASS_REGULAR_EXPRESSION
-  "no_trim_60fps\\.case: \\[trim\\]: trim: .* saturated")
+  "no_trim_60fps\\.case:[0-9]+: \\[trim\\]: trim: .* saturated")

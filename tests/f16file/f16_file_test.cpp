@@ -1,8 +1,11 @@
 // The F-16 defined by vehicles/f16.vehicle (and its f16_gnc and f16_cross_track variants) flies
-// every F-16 case as the compiled F-16 (models/vehicles/f16.cpp) does: the same trim, the same
-// final state and the same r against NASA's participants, to 1e-9 relative (issue 16). Each
-// case is flown twice, once as bundled (type = f16) and once with its [vehicle] section
-// replaced by the vehicle-file one below; nothing else in the case changes.
+// every F-16 case as the compiled F-16 it replaced (models/vehicles/f16.cpp, removed in issue
+// 16) did: the same trim, every final value, every r and r_w against NASA's participants, and
+// the linearisation at the trim (A, B, C, D), to 1e-9 relative.
+//
+// The compiled F-16 is gone, so what it flew to is a regression reference recorded from it
+// before the removal: data/compiled_f16_reference.txt (its header names the tool and the
+// commit). The bundled cases fly the vehicle files; this test loads them as bundled.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,12 +14,12 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "linearize/flight_model.hpp"
 #include "linearize/linear_model.hpp"
 #include "scenario/scenario_builder.hpp"
 #include "scenario/validate_case.hpp"
-#include "tests/support/temp_dir.hpp"
 #include "validation/compare.hpp"
 
 namespace gnomon::runner {
@@ -24,48 +27,77 @@ namespace {
 
 constexpr double kRelative = 1e-9;
 
-// The file-vehicle [vehicle] section of each case: the same commands and modes by the
-// vehicle file's parameter names.
-const std::map<std::string, std::string>& file_sections() {
-  static const std::string autopilot =
-      "sas_on = 1\nautopilot_on = 1\naltitude_command_ft = 10013\nbase_course_command_deg = 45\n";
-  static const std::string gnc = "sas_on = 1\nautopilot_on = 1\naltitude_command_ft = 10000\n";
-  static const std::map<std::string, std::string> s = {
-      {"atmos_11", "file = vehicles/f16.vehicle\n"},
-      {"atmos_12", "file = vehicles/f16.vehicle\n"},
-      {"atmos_13p1", "file = vehicles/f16.vehicle\n" + autopilot},
-      {"atmos_13p2", "file = vehicles/f16.vehicle\n" + autopilot},
-      {"atmos_13p3", "file = vehicles/f16.vehicle\n" + autopilot},
-      {"atmos_13p4", "file = vehicles/f16_cross_track.vehicle\n" + autopilot},
-      {"atmos_15", "file = vehicles/f16_gnc.vehicle\n" + gnc + "circle_pole = 1\n"},
-      {"atmos_16", "file = vehicles/f16_gnc.vehicle\n" + gnc + "circle_pole = 0\n"},
-  };
-  return s;
-}
+struct RecordedR {
+  bool key = false;
+  double r = 0.0, r_w = 0.0;
+};
 
-std::string read_text(const std::string& path) {
+// One case as the compiled F-16 flew it.
+struct Recorded {
+  std::map<std::string, double> trim;  // pitch_rad, long_stick, throttle
+  std::vector<std::pair<std::string, double>> final_values;
+  std::vector<std::pair<std::string, RecordedR>> r;
+  std::vector<std::string> inputs;
+  std::map<std::string, Eigen::MatrixXd> matrices;  // A, B, C, D
+};
+
+std::map<std::string, Recorded> read_reference() {
+  const std::string path = std::string(GNOMON_F16FILE_DATA_DIR) + "/compiled_f16_reference.txt";
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// The case text with its [vehicle] section's keys replaced by `keys`.
-std::string with_vehicle_section(const std::string& text, const std::string& keys) {
-  std::istringstream in(text);
-  std::string out, line;
-  bool in_vehicle = false;
+  std::map<std::string, Recorded> out;
+  Recorded* c = nullptr;
+  std::string line;
   while (std::getline(in, line)) {
-    if (!line.empty() && line[0] == '[') {
-      in_vehicle = line.rfind("[vehicle]", 0) == 0;
-      out += line + "\n";
-      if (in_vehicle) out += keys;
-      continue;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ss(line);
+    std::string kind, name;
+    ss >> kind;
+    if (kind == "case") {
+      ss >> name;
+      c = &out[name];
+    } else if (kind == "end") {
+      c = nullptr;
+    } else if (!c) {
+      throw std::runtime_error(path + ": " + kind + " outside a case");
+    } else if (kind == "trim") {
+      ss >> name >> c->trim[name];
+    } else if (kind == "final") {
+      double v = 0.0;
+      ss >> name >> v;
+      c->final_values.emplace_back(name, v);
+    } else if (kind == "r") {
+      RecordedR r;
+      int key = 0;
+      ss >> name >> key >> r.r >> r.r_w;
+      r.key = key != 0;
+      c->r.emplace_back(name, r);
+    } else if (kind == "inputs") {
+      while (ss >> name) c->inputs.push_back(name);
+      ss.clear();  // the loop ends on the end of the line
+    } else if (kind == "matrix") {
+      Eigen::Index rows = 0, cols = 0;
+      ss >> name >> rows >> cols;
+      Eigen::MatrixXd m(rows, cols);
+      for (Eigen::Index i = 0; i < rows; ++i)
+        for (Eigen::Index j = 0; j < cols; ++j) ss >> m(i, j);
+      c->matrices[name] = m;
     }
-    if (!in_vehicle) out += line + "\n";
+    if (ss.fail()) throw std::runtime_error(path + ": bad line: " + line);
   }
   return out;
+}
+
+const Recorded& recorded(const std::string& id) {
+  static const std::map<std::string, Recorded> all = read_reference();
+  const auto it = all.find(id);
+  if (it == all.end()) throw std::runtime_error(id + ": not in the recorded reference");
+  return it->second;
+}
+
+std::string case_path(const std::string& id) {
+  const std::string dir = GNOMON_CASES_DIR;
+  return id == "f16_turbulence" ? dir + "/examples/f16_turbulence.case" : dir + "/" + id + ".case";
 }
 
 bool close(double a, double b) {
@@ -75,78 +107,76 @@ bool close(double a, double b) {
 
 class F16File : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(F16File, FliesAsTheCompiledF16) {
+TEST_P(F16File, FliesAsTheCompiledF16Did) {
   const std::string& id = GetParam();
-  const testing_support::TempDir dir("f16file");
-  const std::string text = read_text(std::string(GNOMON_CASES_DIR) + "/" + id + ".case");
-  ASSERT_NE(text.find("type = f16"), std::string::npos) << id << " no longer flies type = f16";
-  const std::string path =
-      dir.write(id + ".case", with_vehicle_section(text, file_sections().at(id)));
+  const Recorded& want = recorded(id);
+  const simulator::Scenario sc = load_case(case_path(id));
+  ASSERT_EQ(sc.vehicle->name().rfind("f16", 0), 0u) << "not the file F-16";
+  ASSERT_TRUE(sc.trim);
+  ASSERT_EQ(sc.trim->control_names.size(), 2u);
+  EXPECT_EQ(sc.trim->control_names[0], "long_stick_trim");
+  EXPECT_EQ(sc.trim->control_names[1], "throttle_trim");
+  EXPECT_TRUE(close(want.trim.at("pitch_rad"), sc.trim->pitch_rad))
+      << want.trim.at("pitch_rad") << " against " << sc.trim->pitch_rad;
+  EXPECT_TRUE(close(want.trim.at("long_stick"), sc.trim->controls[0]));
+  EXPECT_TRUE(close(want.trim.at("throttle"), sc.trim->controls[1]));
 
-  const simulator::Scenario compiled = load_case(id);
-  const simulator::Scenario file = load_case(path);
-  ASSERT_EQ(file.vehicle->name().rfind("f16", 0), 0u) << "not the file F-16";
-  ASSERT_TRUE(compiled.trim && file.trim);
-  EXPECT_TRUE(close(compiled.trim->pitch_rad, file.trim->pitch_rad))
-      << compiled.trim->pitch_rad << " against " << file.trim->pitch_rad;
-  ASSERT_EQ(file.trim->controls.size(), 2u);
-  EXPECT_TRUE(close(compiled.trim->long_stick, file.trim->controls[0]));
-  EXPECT_TRUE(close(compiled.trim->throttle, file.trim->controls[1]));
-
-  const validation::Table a = run_to_table(compiled);
-  const validation::Table b = run_to_table(file);
-  ASSERT_EQ(a.names, b.names);
-  for (std::size_t i = 0; i < a.names.size(); ++i) {
-    ASSERT_EQ(a.columns[i].size(), b.columns[i].size()) << a.names[i];
-    EXPECT_TRUE(close(a.columns[i].back(), b.columns[i].back()))
-        << a.names[i] << ": compiled " << a.columns[i].back() << ", file " << b.columns[i].back();
+  const validation::Table b = run_to_table(sc);
+  ASSERT_EQ(b.names.size(), want.final_values.size());
+  for (std::size_t i = 0; i < b.names.size(); ++i) {
+    EXPECT_EQ(b.names[i], want.final_values[i].first);
+    EXPECT_TRUE(close(want.final_values[i].second, b.columns[i].back()))
+        << b.names[i] << ": compiled " << want.final_values[i].second << ", file "
+        << b.columns[i].back();
   }
 
-  const auto others = participants(compiled.reference_id);
-  const validation::Report ra = validation::compare(compiled.reference_id, a, others);
-  const validation::Report rb = validation::compare(file.reference_id, b, others);
-  ASSERT_EQ(ra.columns.size(), rb.columns.size());
-  for (std::size_t i = 0; i < ra.columns.size(); ++i) {
-    EXPECT_EQ(ra.columns[i].column, rb.columns[i].column);
-    EXPECT_TRUE(close(ra.columns[i].r, rb.columns[i].r))
-        << "r of " << ra.columns[i].column << ": compiled " << ra.columns[i].r << ", file "
-        << rb.columns[i].r;
+  if (sc.reference_id.rfind("atmos_", 0) != 0) {  // not a NASA case: no participants
+    EXPECT_TRUE(want.r.empty());
+    return;
+  }
+  const validation::Report rb =
+      validation::compare(sc.reference_id, b, participants(sc.reference_id));
+  ASSERT_EQ(rb.columns.size(), want.r.size());
+  for (std::size_t i = 0; i < rb.columns.size(); ++i) {
+    const auto& [column, r] = want.r[i];
+    EXPECT_EQ(rb.columns[i].column, column);
+    EXPECT_EQ(rb.columns[i].key, r.key) << column;
+    EXPECT_TRUE(close(r.r, rb.columns[i].r))
+        << "r of " << column << ": compiled " << r.r << ", file " << rb.columns[i].r;
+    EXPECT_TRUE(close(r.r_w, rb.columns[i].r_w))
+        << "r_w of " << column << ": compiled " << r.r_w << ", file " << rb.columns[i].r_w;
   }
 }
 
 // `gnomon linearize` sees the same F-16 through the file's [linear_input] sections: the same
 // inputs, and A, B, C, D at the trim to 1e-9 of each matrix's largest entry.
-TEST_P(F16File, LinearisesAsTheCompiledF16) {
+TEST_P(F16File, LinearisesAsTheCompiledF16Did) {
   const std::string& id = GetParam();
-  const testing_support::TempDir dir("f16file_lin");
-  const std::string text = read_text(std::string(GNOMON_CASES_DIR) + "/" + id + ".case");
-  const std::string path =
-      dir.write(id + ".case", with_vehicle_section(text, file_sections().at(id)));
-  const auto linear = [](const simulator::Scenario& sc) {
-    const linearize::OperatingPoint point = linearize::operating_point(sc, 0.0);
-    const linearize::FlightModel model(sc.environment, sc.vehicle, point.t_s, point.parameters,
-                                       sc.dml_perturbations);
-    return linearize::linearize(model, point, {});
-  };
-  const linearize::LinearModel a = linear(load_case(id));
-  const linearize::LinearModel b = linear(load_case(path));
-  ASSERT_EQ(a.inputs.size(), 4u);
-  ASSERT_EQ(b.inputs.size(), a.inputs.size());
-  for (std::size_t i = 0; i < a.inputs.size(); ++i) EXPECT_EQ(a.inputs[i].name, b.inputs[i].name);
-  const std::pair<const Eigen::MatrixXd*, const Eigen::MatrixXd*> pairs[] = {
-      {&a.A, &b.A}, {&a.B, &b.B}, {&a.C, &b.C}, {&a.D, &b.D}};
-  for (const auto& [x, y] : pairs) {
-    ASSERT_EQ(x->rows(), y->rows());
-    ASSERT_EQ(x->cols(), y->cols());
-    const double scale = x->cwiseAbs().maxCoeff();
-    EXPECT_LE((*x - *y).cwiseAbs().maxCoeff(), kRelative * scale);
+  const Recorded& want = recorded(id);
+  const simulator::Scenario sc = load_case(case_path(id));
+  const linearize::OperatingPoint point = linearize::operating_point(sc, 0.0);
+  const linearize::FlightModel model(sc.environment, sc.vehicle, point.t_s, point.parameters,
+                                     sc.dml_perturbations);
+  const linearize::LinearModel b = linearize::linearize(model, point, {});
+  ASSERT_EQ(want.inputs.size(), 4u);
+  ASSERT_EQ(b.inputs.size(), want.inputs.size());
+  for (std::size_t i = 0; i < b.inputs.size(); ++i) EXPECT_EQ(b.inputs[i].name, want.inputs[i]);
+  const std::pair<const char*, const Eigen::MatrixXd*> pairs[] = {
+      {"A", &b.A}, {"B", &b.B}, {"C", &b.C}, {"D", &b.D}};
+  for (const auto& [name, y] : pairs) {
+    const Eigen::MatrixXd& x = want.matrices.at(name);
+    ASSERT_EQ(x.rows(), y->rows()) << name;
+    ASSERT_EQ(x.cols(), y->cols()) << name;
+    const double scale = x.cwiseAbs().maxCoeff();
+    EXPECT_LE((x - *y).cwiseAbs().maxCoeff(), kRelative * scale) << name;
   }
-  EXPECT_GT(a.B.cwiseAbs().maxCoeff(), 0.0);  // the inputs move the airframe
+  EXPECT_GT(want.matrices.at("B").cwiseAbs().maxCoeff(), 0.0);  // the inputs move the airframe
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, F16File,
                          ::testing::Values("atmos_11", "atmos_12", "atmos_13p1", "atmos_13p2",
-                                           "atmos_13p3", "atmos_13p4", "atmos_15", "atmos_16"),
+                                           "atmos_13p3", "atmos_13p4", "atmos_15", "atmos_16",
+                                           "f16_turbulence"),
                          [](const auto& param_info) { return param_info.param; });
 
 }  // namespace
