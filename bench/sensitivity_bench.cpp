@@ -22,7 +22,7 @@ const std::vector<std::string>& ten_parameters() {
       "initial.altitude_ft",          "initial.velocity_ned_ft_s[0]",
       "initial.velocity_ned_ft_s[1]", "initial.euler_deg[0]",
       "initial.euler_deg[2]",         "initial.body_rate_deg_s[0]",
-      "vehicle.cg_percent_mac",       "event.altitude_step.altitude_command_ft",
+      "F16_inertia:vrsPositionOfCM",  "event.altitude_step.altitude_command_ft",
       "event.altitude_step.time_s",   "F16_aero:cm"};
   return p;
 }

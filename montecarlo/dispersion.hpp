@@ -6,9 +6,9 @@
 //   [dispersion]
 //   initial.altitude_ft = normal 100              # SIGMA, about the case's own value
 //   event.altitude_step.time_s = uniform 4 6      # LOW HIGH, absolute values
-//   vehicle.cg_percent_mac = truncnormal 1 23 27  # SIGMA LOW HIGH
+//   F16_inertia:vrsPositionOfCM = truncnormal 1 -2 2  # SIGMA LOW HIGH (an offset, % MAC)
 //   [correlation]
-//   initial.altitude_ft vehicle.cg_percent_mac = 0.3
+//   initial.altitude_ft F16_inertia:vrsPositionOfCM = 0.3
 //
 // Values are in the unit of the parameter's name. Only scalar keys can vary.
 #include <Eigen/Dense>

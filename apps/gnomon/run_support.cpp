@@ -90,16 +90,21 @@ std::string line(const char* f, double a, double b = 0, double c = 0, double d =
 
 std::vector<std::string> trim_notes(const simulator::TrimResult& t) {
   // The iteration count is an int: it must not go through line()'s doubles.
-  return {line("trim: pitch %.6f deg (alpha %.6f deg), ", t.pitch_rad / units::deg,
-               t.alpha_rad / units::deg) +
-              std::to_string(t.iterations) + " Newton iterations",
-          line("trim: long stick %.6f (elevator %.4f deg), throttle %.4f %% (thrust "
-               "%.1f lbf)",
-               t.long_stick, t.elevator_deg, 100.0 * t.throttle, t.thrust_N / units::lbf),
-          line("trim: %.4f KEAS, %.4f KTAS, mach %.5f", t.equivalent_airspeed_m_s / units::knot,
-               t.true_airspeed_m_s / units::knot, t.mach),
-          line("trim: residual u' %.2e, w' %.2e m/s2, q' %.2e rad/s2", t.residual[0], t.residual[1],
-               t.residual[2])};
+  std::vector<std::string> out = {line("trim: pitch %.6f deg (alpha %.6f deg), ",
+                                       t.pitch_rad / units::deg, t.alpha_rad / units::deg) +
+                                  std::to_string(t.iterations) + " Newton iterations"};
+  // The level trim's controls, by the vehicle file's parameter names (SI).
+  std::string controls = "trim:";
+  for (std::size_t i = 0; i < t.control_names.size() && i < t.controls.size(); ++i) {
+    controls += " " + t.control_names[i] + line(" %.8g,", t.controls[i]);
+  }
+  out.push_back(controls + line(" thrust %.1f lbf", t.thrust_N / units::lbf));
+  out.push_back(line("trim: %.4f KEAS, %.4f KTAS, mach %.5f",
+                     t.equivalent_airspeed_m_s / units::knot, t.true_airspeed_m_s / units::knot,
+                     t.mach));
+  out.push_back(line("trim: residual u' %.2e, w' %.2e m/s2, q' %.2e rad/s2", t.residual[0],
+                     t.residual[1], t.residual[2]));
+  return out;
 }
 
 void write_event_log(runner::AtomicOutputFile& f, const simulator::RunSummary& s) {

@@ -28,8 +28,9 @@ std::string error_of(const std::string& text) {
 TEST(Dispersion, ReadsTheThreeDistributionsAndACorrelation) {
   const auto s = spec_of(
       "# comment\n[dispersion]\ninitial.altitude_ft = normal 100\n"
-      "event.step.time_s = uniform 4 6 ; comment\nvehicle.cg_percent_mac = truncnormal 1 23 27\n"
-      "[correlation]\ninitial.altitude_ft vehicle.cg_percent_mac = -0.5\n");
+      "event.step.time_s = uniform 4 6 ; comment\nF16_inertia:vrsPositionOfCM = truncnormal 1 -2 "
+      "2\n"
+      "[correlation]\ninitial.altitude_ft F16_inertia:vrsPositionOfCM = -0.5\n");
   ASSERT_EQ(s.parameters.size(), 3u);
   EXPECT_EQ(s.parameters[0].distribution, Distribution::normal);
   EXPECT_EQ(s.parameters[0].sigma, 100.0);

@@ -44,8 +44,10 @@ BAD_CASE_INPUT = [
      r"atmos_01\.case: \[initial\]: latitude must be within \+-90 deg"),
     ("zero end time", lambda: CASE.replace(end_time_s=0), ValueError,
      r"\[case\]: end_time must be positive"),
-    ("bad on/off word", lambda: gnomon.load_case("atmos_13p1").replace(
-        vehicle={"autopilot": "maybe"}), ValueError, r"\"maybe\" is not one of on, off"),
+    ("bad mode word", lambda: gnomon.load_case("atmos_13p1").replace(
+        vehicle={"autopilot_on": "maybe"}), ValueError, r"\"maybe\" is not a finite number"),
+    ("mode outside allowed", lambda: gnomon.load_case("atmos_13p1").replace(
+        vehicle={"autopilot_on": 0.5}), ValueError, r"outside what .*f16\.vehicle allows"),
     ("None value", lambda: CASE.replace(initial={"altitude_ft": None}), TypeError,
      r"replace\(\): initial\.altitude_ft: expected a number, string, bool or list of numbers, "
      r"got NoneType"),

@@ -47,7 +47,7 @@ TEST(SensitivityFdSlow, Case13p1) {
        {{"initial.altitude_ft", 0.3},
         {"event.altitude_step.altitude_command_ft", 0.3},
         {"event.altitude_step.time_s", 0.02},
-        {"vehicle.cg_percent_mac", 0.3}},
+        {"F16_inertia:vrsPositionOfCM", 0.3}},
        {{"event.altitude_step.altitude_command_ft", "10013.5"}, {"trim.tolerance", "1e-12"}}});
 }
 

@@ -8,7 +8,6 @@
 #include <optional>
 
 #include "models/eom/rigid_body.hpp"
-#include "models/vehicles/f16.hpp"
 #include "montecarlo/dispersion.hpp"
 #include "scenario/scenario_builder.hpp"
 #include "sensitivity/tests/fd_check.hpp"
@@ -191,7 +190,7 @@ std::size_t expect_parameter_tangents_match(const std::string& case_id,
                                             std::optional<std::size_t> flag_slot);
 
 TEST(SensitivityParameterTangents, F16RightHandSideMatchesDifferences) {
-  EXPECT_GT(expect_parameter_tangents_match("atmos_13p1", models::f16::kCrossTrackFeedback), 0u);
+  EXPECT_GT(expect_parameter_tangents_match("atmos_13p1", std::nullopt), 0u);
 }
 
 TEST(SensitivityParameterTangents, ComposedVehicleRightHandSideMatchesDifferences) {
@@ -260,7 +259,7 @@ TEST(SensitivityStepStudy, DISABLED_SensitivitiesAgainstTheirRelativeStep) {
   const auto tight = [](simulator::Scenario sc) { return testing::tight(std::move(sc), 1e-12); };
   const std::vector<runner::Override> base = {
       {"event.altitude_step.altitude_command_ft", "10013.5"}, {"trim.tolerance", "1e-12"}};
-  for (const char* pname : {"initial.altitude_ft", "vehicle.cg_percent_mac"}) {
+  for (const char* pname : {"initial.altitude_ft", "F16_inertia:vrsPositionOfCM"}) {
     for (double rel : {1e-3, 1e-4, 1e-5, 1e-6, 1e-7}) {
       const Problem p = make_problem(path, base, {pname}, tight, rel);
       const Table t = run_table(p, runner::UnitSystem::si);
@@ -284,7 +283,7 @@ TEST(SensitivityStepStudy, DISABLED_WholeRunDifferencesAgainstTheirStep) {
   const auto names = runner::column_names(
       runner::UnitSystem::si, runner::load_case("atmos_13p1").vehicle->extra_column_names());
   for (const char* pname :
-       {"initial.altitude_ft", "vehicle.cg_percent_mac", "event.altitude_step.time_s"}) {
+       {"initial.altitude_ft", "F16_inertia:vrsPositionOfCM", "event.altitude_step.time_s"}) {
     for (double h : {0.01, 0.03, 0.1, 0.3, 1.0}) {
       const testing::FdRuns fd = testing::fd_runs(path, base, {pname, h}, 1e-12, 1.0);
       std::printf("%s h %g:", pname, h);

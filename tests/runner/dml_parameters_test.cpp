@@ -7,7 +7,6 @@
 
 #include "core/units.hpp"
 #include "models/vehicles/composed_vehicle.hpp"
-#include "models/vehicles/f16.hpp"
 #include "scenario/case_file.hpp"
 #include "scenario/scenario_builder.hpp"
 #include "simulator/run.hpp"
@@ -19,15 +18,23 @@ std::shared_ptr<const models::Vehicle> vehicle_of(const std::string& id) {
   return build_scenario(parse_case(id)).vehicle;
 }
 
+// The slot of the vehicle's DAVE-ML model whose file stem is `stem` ("F16_aero").
+std::size_t slot_of(const models::Vehicle& vehicle, const std::string& stem) {
+  const auto models = vehicle.dml_models();
+  for (std::size_t i = 0; i < models.size(); ++i)
+    if (models[i].model->model_name() == stem) return i;
+  throw std::runtime_error("no model " + stem);
+}
+
 TEST(DmlParameters, NamesResolveToVariablesTablePointsAndUncertainties) {
   const auto f16 = vehicle_of("atmos_11");
   const DmlTarget by_name = find_dml_parameter(*f16, "F16_aero:CXq");
   const DmlTarget by_id = find_dml_parameter(*f16, "F16_aero:cxq");
   EXPECT_EQ(by_name.kind, DmlTarget::Kind::variable);
   EXPECT_EQ(by_name.index, by_id.index);
-  EXPECT_EQ(by_name.slot, models::f16::kAeroModel);
-  EXPECT_EQ(find_dml_parameter(*f16, "F16_prop:thrustBodyForce_X").slot, models::f16::kPropModel);
-  EXPECT_EQ(find_dml_parameter(*f16, "F16_inertia:XMASS").slot, models::f16::kInertiaModel);
+  EXPECT_EQ(by_name.slot, slot_of(*f16, "F16_aero"));
+  EXPECT_EQ(find_dml_parameter(*f16, "F16_prop:thrustBodyForce_X").slot, slot_of(*f16, "F16_prop"));
+  EXPECT_EQ(find_dml_parameter(*f16, "F16_inertia:XMASS").slot, slot_of(*f16, "F16_inertia"));
   EXPECT_THROW(find_dml_parameter(*f16, "F16_control:anything"), std::invalid_argument);
   EXPECT_THROW(find_dml_parameter(*f16, "F16_aero:nothing"), std::invalid_argument);
 
@@ -68,9 +75,9 @@ TEST(DmlParameters, AnOffsetOfTheDragCoefficientChangesTheDragByQSDelta) {
 TEST(DmlParameters, OnlyAScenarioWithSettingsCarriesPerturbations) {
   EXPECT_TRUE(build_scenario(parse_case("atmos_06")).dml_perturbations.empty());
   const auto sc = build_scenario(parse_case("atmos_11", {{"F16_prop:thrustBodyForce_X", "10"}}));
-  ASSERT_EQ(sc.dml_perturbations.size(), 3u);  // aero, prop, inertia
-  EXPECT_FALSE(sc.dml_perturbations[models::f16::kAeroModel]);
-  EXPECT_TRUE(sc.dml_perturbations[models::f16::kPropModel]);
+  ASSERT_EQ(sc.dml_perturbations.size(), sc.vehicle->dml_models().size());
+  EXPECT_FALSE(sc.dml_perturbations[slot_of(*sc.vehicle, "F16_aero")]);
+  EXPECT_TRUE(sc.dml_perturbations[slot_of(*sc.vehicle, "F16_prop")]);
   EXPECT_THROW(build_scenario(parse_case("atmos_11", {{"F16_aero:cx", "x"}})), CaseError);
   EXPECT_THROW(build_scenario(parse_case("atmos_11", {{"F16_foo:cx", "1"}})), CaseError);
 }
@@ -88,7 +95,7 @@ std::vector<double> final_row(const simulator::Scenario& sc) {
 }
 
 // An offset of an inertia model's constant is the same run, to the bit, as the case's own value
-// for it: the F-16's CG (vrsPositionOfCM = cg_percent_mac) and the cannonball's mass. The
+// for it: the F-16's CG (inertia_override = vrsPositionOfCM 26) and the cannonball's mass. The
 // masses are computed once per run, in the run's scratch.
 TEST(DmlParameters, InertiaOffsetsEqualTheCasesOwnValues) {
   const std::vector<Override> shorter = {{"case.end_time_s", "2"}};
@@ -96,7 +103,7 @@ TEST(DmlParameters, InertiaOffsetsEqualTheCasesOwnValues) {
     more.insert(more.begin(), shorter.begin(), shorter.end());
     return build_scenario(parse_case("atmos_13p1", more));
   };
-  const auto cg26 = with({{"vehicle.cg_percent_mac", "26"}});
+  const auto cg26 = with({{"vehicle.inertia_override", "vrsPositionOfCM 26"}});
   const auto offset = with({{"F16_inertia:vrsPositionOfCM", "1"}});
   const auto nominal = with({});
   EXPECT_EQ(final_row(cg26), final_row(offset));

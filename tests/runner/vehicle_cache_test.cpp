@@ -24,7 +24,7 @@ TEST(VehicleCache, SharesOnlyEqualConfigurationsAndChangesNoResult) {
   other_altitude.push_back({"initial.altitude_ft", "10100"});
   const CaseSpec b = parse_case("atmos_13p1", other_altitude);
   std::vector<Override> other_cg = shorter;
-  other_cg.push_back({"vehicle.cg_percent_mac", "26"});
+  other_cg.push_back({"vehicle.inertia_override", "vrsPositionOfCM 26"});
   const CaseSpec c = parse_case("atmos_13p1", other_cg);
 
   const simulator::Scenario sa = build_scenario(a, &cache);
