@@ -8,7 +8,6 @@ add_library(gnomon_scenario STATIC
   parse_case.cpp
   planet_section.cpp
   scenario_builder.cpp
-  f16_builder.cpp
   file_vehicle_builder.cpp
   steady_trim.cpp
   validate_case.cpp

@@ -15,7 +15,6 @@ using Values = std::span<const std::string_view>;
 
 // Allowed values. Each list is the one its reader accepts; case_schema_test.cpp parses a case
 // with every value, so a list that names a value the reader refuses fails there.
-constexpr std::string_view kOnOff[] = {"on", "off"};
 constexpr std::string_view kTrueFalse[] = {"true", "false"};
 constexpr std::string_view kMethods[] = {"cvode-bdf",     "cvode-adams", "arkode-erk",
                                          "arkode-esdirk", "ida",         "radau5"};
@@ -26,16 +25,10 @@ constexpr std::string_view kIntensities[] = {"light", "moderate", "severe"};
 constexpr std::string_view kPresets[] = {"wgs84", "moon", "mars"};
 constexpr std::string_view kShapes[] = {"ellipsoid", "sphere", "flat"};
 constexpr std::string_view kGravity[] = {"uniform", "point_mass", "j2", "zonal", "harmonics"};
-constexpr std::string_view kVehicleTypes[] = {"file", "f16"};
-constexpr std::string_view kCircles[] = {"pole", "equator"};
-constexpr std::string_view kLateral[] = {"none", "cross_track"};
-constexpr std::string_view kBodyRateFrames[] = {"ned", "ecef", "eci"};
-constexpr std::string_view kLqrReferences[] = {"trim", "design"};
+constexpr std::string_view kVehicleTypes[] = {"file"};
 
 // Conditions.
-constexpr std::string_view kF16[] = {"f16"};
 constexpr std::string_view kFile[] = {"file"};
-constexpr std::string_view kF16OrFile[] = {"f16", "file"};
 constexpr std::string_view kTrimFree[] = {"airspeed", "flight_path_angle"};
 constexpr std::string_view kUs1976[] = {"us1976"};
 constexpr std::string_view kExponential[] = {"exponential"};
@@ -58,12 +51,12 @@ constexpr SectionSchema kSections[] = {
      .required = true,
      .description = "The vehicle: its type and the DAVE-ML models it is made of."},
     {.name = "trim",
-     .applies = type_is(kF16OrFile),
+     .applies = type_is(kFile),
      .description = "Present (even empty): trim before running, at the initial point; [initial] "
-                    "pitch is the first guess. The F-16: straight, wings-level, unaccelerated "
-                    "flight. A vehicle file's vehicle: straight flight at a flight-path angle or "
-                    "a steady coordinated turn, moving the controls its [trim] declares "
-                    "(docs/trim-general.md)."},
+                    "pitch is the first guess. Straight flight at a flight-path angle or a "
+                    "steady coordinated turn, moving the controls the vehicle file's [trim] "
+                    "declares, or its level trim (the F-16: straight, wings-level, "
+                    "unaccelerated flight; docs/trim-general.md)."},
     {.name = "solver", .description = "The integrator and its tolerances."},
     {.name = "environment", .description = "The atmosphere and the mean wind."},
     {.name = "turbulence",
@@ -172,9 +165,9 @@ constexpr KeySchema kKeys[] = {
      .kind = K::choice,
      .default_value = "file",
      .allowed = kVehicleTypes,
-     .description = "file: a vehicle file (docs/vehicle-file.md; the sphere, cannonball, brick "
-                    "and two-stage rocket are bundled as vehicles/*.vehicle); f16: the F-16 of "
-                    "cases 11-16."},
+     .description = "file: a vehicle file (docs/vehicle-file.md; the sphere, cannonball, brick, "
+                    "two-stage rocket and F-16 are bundled as vehicles/*.vehicle). The compiled "
+                    "F-16, type = f16, was removed: fly file = vehicles/f16.vehicle."},
     {.section = "vehicle",
      .key = "file",
      .kind = K::path,
@@ -184,135 +177,6 @@ constexpr KeySchema kKeys[] = {
                     "[vehicle] keys beside it override the file's: name, MODEL_model = FILE|none, "
                     "MODEL_override = VARIABLE VALUE (repeatable), PARAMETER[_UNIT] = VALUE "
                     "(docs/vehicle-file.md)."},
-    {.section = "vehicle",
-     .key = "aero_model",
-     .kind = K::path,
-     .default_value = kRequired,
-     .applies = type_is(kF16),
-     .description = "DAVE-ML aerodynamics (a bundled name from models/data/ or a path)."},
-    {.section = "vehicle",
-     .key = "prop_model",
-     .kind = K::path,
-     .default_value = kRequired,
-     .applies = type_is(kF16),
-     .description = "DAVE-ML propulsion."},
-    {.section = "vehicle",
-     .key = "inertia_model",
-     .kind = K::path,
-     .default_value = kRequired,
-     .applies = type_is(kF16),
-     .description = "DAVE-ML mass, centre of gravity and inertia."},
-    {.section = "vehicle",
-     .key = "control_model",
-     .kind = K::path,
-     .default_value = kRequired,
-     .applies = type_is(kF16),
-     .description = "F16_control.dml (cases 11-13) or F16_gnc.dml, with its navigator (15, 16)."},
-    {.section = "vehicle",
-     .key = "cg_percent_mac",
-     .default_value = "25",
-     .applies = type_is(kF16),
-     .unit = "% MAC",
-     .description = "Centre of gravity (F16_inertia's vrsPositionOfCM)."},
-    {.section = "vehicle",
-     .key = "stability_augmentation",
-     .kind = K::choice,
-     .default_value = "off",
-     .allowed = kOnOff,
-     .applies = type_is(kF16),
-     .description = "The control model's stability augmentation (sasOn)."},
-    {.section = "vehicle",
-     .key = "autopilot",
-     .kind = K::choice,
-     .default_value = "off",
-     .allowed = kOnOff,
-     .applies = type_is(kF16),
-     .description = "The control model's autopilot (apOn)."},
-    {.section = "vehicle",
-     .key = "circle",
-     .kind = K::choice,
-     .default_value = "pole",
-     .allowed = kCircles,
-     .applies = type_is(kF16),
-     .description = "F16_gnc only: circle the North Pole or the equator/date line "
-                    "(circlePoleSW)."},
-    {.section = "vehicle",
-     .key = "altitude_command",
-     .dimension = D::length,
-     .default_value = "the initial altitude",
-     .applies = type_is(kF16),
-     .description = "The autopilot's altitude command (altCmd)."},
-    {.section = "vehicle",
-     .key = "keas_command",
-     .dimension = D::speed,
-     .default_value = "the trim equivalent airspeed",
-     .applies = type_is(kF16),
-     .description = "The autopilot's equivalent-airspeed command (keasCmd); needed with the "
-                    "autopilot when the case does not trim."},
-    {.section = "vehicle",
-     .key = "base_course_command",
-     .dimension = D::angle,
-     .default_value = "0",
-     .applies = type_is(kF16),
-     .description = "F16_control only: the course to hold (baseChiCmd)."},
-    {.section = "vehicle",
-     .key = "lateral_offset",
-     .dimension = D::length,
-     .default_value = "0",
-     .applies = type_is(kF16),
-     .description = "F16_control only: subtracted from the lateral deviation (latOffset)."},
-    {.section = "vehicle",
-     .key = "lateral_deviation",
-     .kind = K::choice,
-     .default_value = "none",
-     .allowed = kLateral,
-     .applies = type_is(kF16),
-     .description = "F16_control only: cross_track integrates the distance from the initial "
-                    "course line as a state."},
-    {.section = "vehicle",
-     .key = "cross_track_feedback",
-     .kind = K::choice,
-     .default_value = "on",
-     .allowed = kOnOff,
-     .applies = type_is(kF16),
-     .description = "Needs lateral_deviation = cross_track: feed it to the autopilot; an event "
-                    "may switch it on (cross_track_feedback = 1)."},
-    {.section = "vehicle",
-     .key = "controller_rates",
-     .kind = K::choice,
-     .default_value = "ecef",
-     .allowed = kBodyRateFrames,
-     .applies = type_is(kF16),
-     .description = "The frame of the body rates the control law sees."},
-    {.section = "vehicle",
-     .key = "aero_rates",
-     .kind = K::choice,
-     .default_value = "ecef",
-     .allowed = kBodyRateFrames,
-     .applies = type_is(kF16),
-     .description = "The frame of the body rates F16_aero's damping terms see."},
-    {.section = "vehicle",
-     .key = "lqr_reference",
-     .kind = K::choice,
-     .default_value = "trim",
-     .allowed = kLqrReferences,
-     .applies = type_is(kF16),
-     .description = "The LQR works about this simulator's trim or about the model file's design "
-                    "point."},
-    {.section = "vehicle",
-     .key = "throttle_trim",
-     .default_value = "the control model's",
-     .applies = type_is(kF16),
-     .unit = "fraction",
-     .description = "Throttle feed-forward when the case does not trim (not with [trim])."},
-    {.section = "vehicle",
-     .key = "long_stick_trim",
-     .default_value = "the control model's",
-     .applies = type_is(kF16),
-     .unit = "fraction",
-     .description = "Longitudinal stick feed-forward when the case does not trim (not with "
-                    "[trim])."},
-
     // [trim]
     {.section = "trim",
      .key = "flight_path_angle",

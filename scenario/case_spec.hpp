@@ -11,7 +11,6 @@
 #include "models/eom/rigid_body.hpp"
 #include "models/trim/level_flight.hpp"
 #include "models/vehicles/composed_spec.hpp"
-#include "models/vehicles/f16.hpp"
 #include "scenario/dml_parameters.hpp"
 #include "scenario/steady_trim.hpp"
 #include "solvers/integrator.hpp"
@@ -33,16 +32,6 @@ struct EventSpec {
   std::vector<EventAssignment> assignments;
 };
 
-struct F16Spec {
-  models::F16Config config;
-  // Keys whose meaning depends on the control model (F16_control or F16_gnc), checked once it
-  // is loaded.
-  bool circle_given = false;
-  bool navigator_keys_given = false;
-  bool trims_given = false;               // throttle_trim or long_stick_trim
-  std::optional<trim::TrimOptions> trim;  // [trim] present: trim before running
-};
-
 // [vehicle] file = vehicles/NAME.vehicle: the vehicle file read, the case's overrides applied.
 struct FileVehicleSpec {
   models::ComposedVehicleSpec config;
@@ -59,7 +48,7 @@ struct StopSpec {
   int line = 0;
 };
 
-using VehicleSpec = std::variant<FileVehicleSpec, F16Spec>;
+using VehicleSpec = std::variant<FileVehicleSpec>;
 
 struct CaseSpec {
   std::string id;    // the file's stem

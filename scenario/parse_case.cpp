@@ -179,6 +179,7 @@ CaseSpec parse_case(const std::string& id_or_path, const std::vector<Override>& 
   }
   // The schema first, so a misspelt key or value gets its message before any reader trips over
   // what is missing; check_all_used() below stays as the guard for a key a reader forgot.
+  refuse_removed_vehicle_type(cf);
   check_case_schema(cf);
   c.id = fs::path(c.path).stem().string();
   c.title = cf.required_text("case", "title");

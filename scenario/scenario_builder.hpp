@@ -17,10 +17,4 @@ simulator::Scenario build_scenario(const CaseSpec& spec, VehicleCache* cache = n
 // parse_case then build_scenario.
 simulator::Scenario load_case(const std::string& id_or_path);
 
-// Trim as a step of its own: straight, wings-level flight at the spec's initial point, from
-// the F-16's untrimmed parameters. Throws CaseError naming the case file.
-simulator::TrimResult trim_f16(const CaseSpec& spec, const models::F16& f16,
-                               std::span<const double> parameters, const trim::TrimOptions& options,
-                               const models::Perturbations& perturbations = {});
-
 }  // namespace gnomon::runner

@@ -56,36 +56,37 @@ models::Perturbations dml_perturbations(const CaseSpec& spec, const models::Vehi
   }
 }
 
+void refuse_removed_vehicle_type(const CaseFile& cf) {
+  for (const CaseEntry* e : cf.all("vehicle", "type")) {
+    if (e->value == "f16") {
+      cf.fail(*e,
+              "the compiled F-16 (type = f16) is gone; use file = vehicles/f16.vehicle "
+              "(f16_cross_track.vehicle for case 13.4, f16_gnc.vehicle for 15 and 16; "
+              "docs/vehicle-file.md)");
+    }
+  }
+}
+
 VehicleSpec read_vehicle(const CaseFile& cf, const std::string& /*id*/,
-                         const eom::InitialCondition& initial) {
+                         const eom::InitialCondition& /*initial*/) {
   if (cf.text("vehicle", "file")) return read_file_vehicle(cf);
   const auto given = cf.text("vehicle", "type");
   if (!given) {
     for (const CaseSection& s : cf.sections()) {
-      if (s.section == "vehicle") cf.fail(s, "needs file = vehicles/NAME.vehicle (or type = f16)");
+      if (s.section == "vehicle") cf.fail(s, "needs file = vehicles/NAME.vehicle");
     }
     throw CaseError(cf.path() + ": no [vehicle] section");
   }
   const std::string type = *given;
-  if (type == "f16") return read_f16(cf, initial);
   for (const CaseEntry* e : cf.all("vehicle", "type")) {
     if (type == "file") cf.fail(*e, "type = file needs file = vehicles/NAME.vehicle");
-    cf.fail(*e, "unknown vehicle type \"" + type + "\" (known: file, f16)");
+    cf.fail(*e, "unknown vehicle type \"" + type + "\" (known: file)");
   }
   throw CaseError(cf.path() + ": [vehicle]: no type");
 }
 
 void build_vehicle(const CaseSpec& spec, simulator::Scenario& sc, VehicleCache* cache) {
-  std::visit(
-      [&](const auto& v) {
-        using V = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<V, F16Spec>) {
-          build_f16(spec, v, sc, cache);
-        } else {
-          build_file_vehicle(spec, v, sc, cache);
-        }
-      },
-      spec.vehicle);
+  std::visit([&](const auto& v) { build_file_vehicle(spec, v, sc, cache); }, spec.vehicle);
 }
 
 }  // namespace gnomon::runner

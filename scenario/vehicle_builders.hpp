@@ -35,10 +35,10 @@ std::vector<std::pair<std::string, double>> read_overrides(const CaseFile& cf,
                                                            const std::string& key,
                                                            const std::string& model_path);
 
-// f16_builder.cpp
-F16Spec read_f16(const CaseFile& cf, const eom::InitialCondition& initial);
-void build_f16(const CaseSpec& spec, const F16Spec& v, simulator::Scenario& sc,
-               VehicleCache* cache = nullptr);
+// `type = f16`, the compiled F-16 that vehicles/f16.vehicle replaced (issue 16): a one-line
+// error at its line saying what to write instead. Runs before the schema check, whose
+// answer would only be that f16 is not a type.
+void refuse_removed_vehicle_type(const CaseFile& cf);
 // file_vehicle_builder.cpp
 FileVehicleSpec read_file_vehicle(const CaseFile& cf);
 void build_file_vehicle(const CaseSpec& spec, const FileVehicleSpec& v, simulator::Scenario& sc,

@@ -2,7 +2,7 @@
 // Loaded vehicles kept by their configuration, for studies that build many scenarios of one case
 // (Monte Carlo): a scenario whose vehicle configuration equals an earlier one shares that loaded,
 // const vehicle instead of reading its model files again. Dispersing the initial state or an
-// event leaves the configuration alone, so a batch loads the F-16 once, not once per run.
+// event leaves the configuration alone, so a batch loads the vehicle once, not once per run.
 // Safe to share between threads.
 #include <memory>
 #include <mutex>
@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "models/vehicles/composed_vehicle.hpp"
-#include "models/vehicles/f16.hpp"
 
 namespace gnomon::runner {
 
@@ -38,14 +37,12 @@ class VehicleCache {
   static constexpr std::size_t kMaxEntries = 4;
   template <class C, class V>
   using List = std::vector<std::pair<C, std::shared_ptr<const V>>>;
-  List<models::F16Config, models::F16>& entries(const models::F16Config*) { return f16_; }
   List<models::ComposedVehicleSpec, models::ComposedVehicle>& entries(
       const models::ComposedVehicleSpec*) {
     return composed_;
   }
   std::mutex mutex_;
   List<models::ComposedVehicleSpec, models::ComposedVehicle> composed_;
-  List<models::F16Config, models::F16> f16_;
 };
 
 }  // namespace gnomon::runner

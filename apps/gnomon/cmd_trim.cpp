@@ -13,7 +13,6 @@
 #include "apps/gnomon/steady_trim_report.hpp"
 #include "core/units.hpp"
 #include "models/trim/level_flight.hpp"
-#include "models/vehicles/f16.hpp"
 #include "scenario/scenario_builder.hpp"
 #include "simulator/run.hpp"
 #include "validation/reference.hpp"
@@ -33,19 +32,10 @@ void print_trim(const simulator::Scenario& c, const trim::LevelFlightTrim& t) {
   std::printf("  air data     %.4f KTAS  %.4f KEAS  mach %.6f  alpha %.6f deg\n",
               t.true_airspeed_m_s / units::knot, t.equivalent_airspeed_m_s / units::knot, t.mach,
               t.alpha_rad / units::deg);
-  if (t.control_names.empty()) {
-    std::printf("  unknowns     pitch %.6f deg  long stick %.8f  throttle %.8f\n",
-                t.pitch_rad / units::deg, t.long_stick, t.throttle);
-    std::printf(
-        "  controls     elevator %.5f deg  aileron %.5f deg  rudder %.5f deg  "
-        "power lever %.4f %%\n",
-        t.elevator_deg + 0.0, t.aileron_deg + 0.0, t.rudder_deg + 0.0, t.power_lever_pct);
-  } else {
-    // A vehicle file's level trim: its two controls by their parameter names, SI.
-    std::printf("  unknowns     pitch %.6f deg  %s %.8f  %s %.8f\n", t.pitch_rad / units::deg,
-                t.control_names[0].c_str(), t.controls[0], t.control_names[1].c_str(),
-                t.controls[1]);
-  }
+  // The level trim's two controls by their parameter names, SI.
+  std::printf("  unknowns     pitch %.6f deg  %s %.8f  %s %.8f\n", t.pitch_rad / units::deg,
+              t.control_names.at(0).c_str(), t.controls.at(0), t.control_names.at(1).c_str(),
+              t.controls.at(1));
   std::printf("  thrust       %.2f lbf (%.2f N)\n", t.thrust_N / units::lbf, t.thrust_N);
   std::printf("  residual     u' %.3e m/s2  w' %.3e m/s2  q' %.3e rad/s2  (%d Newton iterations)\n",
               t.residual[0], t.residual[1], t.residual[2], t.iterations);
@@ -101,8 +91,8 @@ int cmd_trim(const std::vector<std::string>& args) {
   try {
     const runner::CaseSpec spec =
         runner::parse_case(vm["case"].as<std::string>(), read_overrides(vm));
-    // A vehicle file that declares the level trim (docs/trim-general.md) is reported as the
-    // F-16's; the others by their steady-flight trim.
+    // A vehicle file that declares the level trim (docs/trim-general.md, the F-16's) is
+    // reported here; the others by their steady-flight trim.
     const auto* file = std::get_if<runner::FileVehicleSpec>(&spec.vehicle);
     if (file && file->config.trim.equations.source != "level") {
       return trim_vehicle_file_case(spec);
@@ -113,21 +103,18 @@ int cmd_trim(const std::vector<std::string>& args) {
     std::cerr << "gnomon trim: " << e.what() << "\n";
     return 2;
   }
-  const auto* f16 = dynamic_cast<const models::F16*>(c.vehicle.get());
-  if (!f16 && !c.vehicle->trim_declaration().level) {
+  if (!c.vehicle->trim_declaration().level) {
     std::cerr << "gnomon trim: " << c.path << ": vehicle " << c.vehicle->name()
-              << " has no trim (the F-16 and vehicle-file vehicles are trimmed)\n";
+              << " has no trim (a vehicle file's [trim] declares one)\n";
     return 2;
   }
   trim::LevelFlightTrim t;
   try {
-    // From scratch (pitch 0, the control file's own trims), so the iteration count means
+    // From scratch (pitch 0, the controls' initial values), so the iteration count means
     // something even when building the scenario already trimmed it.
     eom::InitialCondition ic = c.initial;
     ic.euler_rad[1] = 0.0;
-    t = f16 ? trim::trim_level_flight(c.environment, *f16, f16->initial_parameters(), ic)
-            : trim::trim_level_flight(c.environment, *c.vehicle, c.vehicle->initial_parameters(),
-                                      ic);
+    t = trim::trim_level_flight(c.environment, *c.vehicle, c.vehicle->initial_parameters(), ic);
   } catch (const trim::TrimError& e) {
     std::cerr << "gnomon trim: " << c.path << ": " << e.what() << "\n";
     return 1;

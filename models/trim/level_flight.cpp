@@ -18,39 +18,6 @@ namespace {
 
 constexpr int kUnknowns = 3;
 
-// The F-16 with its trim feed-forwards as (differentiable) unknowns and the loop open.
-class TrimView final : public models::VehicleBase<TrimView> {
- public:
-  explicit TrimView(const models::F16& f16) : f16_(f16) {}
-  std::string name() const override { return f16_.name(); }
-  std::size_t num_vehicle_states() const override { return f16_.num_vehicle_states(); }
-  std::vector<double> initial_vehicle_states() const override {
-    return f16_.initial_vehicle_states();
-  }
-  std::unique_ptr<models::VehicleScratch> make_scratch() const override {
-    return f16_.make_scratch();
-  }
-  void prepare_run(models::VehicleRunState& run) const override { f16_.prepare_run(run); }
-
-  template <class T>
-  void compute(const models::FlightCondition<T>& fc, models::VehicleLoads<T>& out) const {
-    if constexpr (std::is_same_v<T, double>) {
-      f16_.compute_with_trim(fc, out, stick_.value(), throttle_.value(), true);
-    } else {
-      f16_.compute_with_trim(fc, out, stick_, throttle_, true);
-    }
-  }
-
-  AD stick_, throttle_;
-
- private:
-  const models::F16& f16_;
-};
-
-AD seeded(double value, int direction) {
-  return AD(value, kUnknowns, direction);
-}
-
 // Derivative of the initial state with respect to the initial pitch. Pitching turns the body
 // about e = R1(roll) * y in body axes, so q' = q (x) (0, e) / 2, and every body-axis rate that
 // eom::initial_state resolved from another frame turns with it: w' = -e x (w - w_given).
@@ -96,16 +63,9 @@ std::string fmt(const char* f, double a, double b = 0.0) {
   return buf;
 }
 
-// The unknown's value in its natural unit, for messages.
-std::string describe(int i, double x) {
-  if (i == 0) return fmt("%.4f deg", x / units::deg);
-  if (i == 1) return fmt("%.4f", x);
-  return fmt("%.2f %%", 100.0 * x);
-}
-
 // The residual and its Jacobian at the initial state y of a pitch whose derivative is dy, the
-// stick and throttle reaching the right-hand side through `run` (seeded scalars or parameter
-// tangents) as directions 1 and 2. `s` keeps the snapshot for the caller's signals.
+// two controls reaching the right-hand side through `run` (parameter tangents) as directions 1
+// and 2. `s` keeps the snapshot for the caller's signals.
 TrimEvaluation evaluate_at(const eom::Environment& env, const models::Vehicle& vehicle,
                            const models::VehicleRunState& run, const std::vector<double>& y,
                            const std::vector<double>& dy, eom::Snapshot<AD>& s) {
@@ -130,7 +90,7 @@ TrimEvaluation evaluate_at(const eom::Environment& env, const models::Vehicle& v
   return out;
 }
 
-// What both trims report from their last evaluation, before their own controls.
+// What the trim reports from its last evaluation, before its controls.
 LevelFlightTrim converged(const TrimEvaluation& e, double pitch_rad, int iterations) {
   LevelFlightTrim t;
   t.pitch_rad = pitch_rad;
@@ -144,28 +104,6 @@ LevelFlightTrim converged(const TrimEvaluation& e, double pitch_rad, int iterati
 }
 
 }  // namespace
-
-const char* unknown_name(int i) {
-  static const char* kNames[] = {"pitch (angle of attack)", "longitudinal stick", "throttle"};
-  return kNames[i];
-}
-
-TrimEvaluation evaluate_trim(const eom::Environment& env, const models::F16& f16,
-                             std::span<const double> parameters, const eom::InitialCondition& ic_in,
-                             double pitch_rad, double long_stick, double throttle,
-                             const models::Perturbations& perturbations) {
-  eom::InitialCondition ic = ic_in;
-  ic.euler_rad[1] = pitch_rad;
-  TrimView view(f16);
-  view.stick_ = seeded(long_stick, 1);
-  view.throttle_ = seeded(throttle, 2);
-  const std::vector<double> y = eom::initial_state(ic, view);
-  const std::vector<double> dy = state_derivative_wrt_pitch(ic, y);
-  const models::VehicleRunState run =
-      view.make_run_state(std::vector<double>(parameters.begin(), parameters.end()), perturbations);
-  eom::Snapshot<AD> s;
-  return evaluate_at(env, view, run, y, dy, s);
-}
 
 namespace {
 
@@ -239,56 +177,7 @@ TrimEvaluation newton(const Unknowns& names, const Eigen::Vector3d& lo, const Ei
   return e;
 }
 
-void add_trim_controls(const eom::Environment& env, const models::F16& f16,
-                       std::span<const double> parameters, const eom::InitialCondition& ic,
-                       const Eigen::Vector3d& x, const models::Perturbations& perturbations,
-                       LevelFlightTrim& t) {
-  // The controls and thrust at the trim point, through the same models (double path).
-  eom::InitialCondition ict = ic;
-  ict.euler_rad[1] = x[0];
-  TrimView view(f16);
-  view.stick_ = AD(x[1]);
-  view.throttle_ = AD(x[2]);
-  const std::vector<double> y = eom::initial_state(ict, view);
-  std::vector<double> yd(y.size());
-  const models::VehicleRunState run =
-      view.make_run_state(std::vector<double>(parameters.begin(), parameters.end()), perturbations);
-  eom::Snapshot<double> s;
-  eom::derivatives<double>(env, view, run, 0.0, y, yd, s);
-  const models::F16Controls<double> u = f16.controls(s.condition, x[1], x[2], true);
-  t.elevator_deg = u.elevator_deg;
-  t.aileron_deg = u.aileron_deg;
-  t.rudder_deg = u.rudder_deg;
-  t.power_lever_pct = u.power_lever_pct;
-  t.thrust_N = s.loads.propulsive_force_N.x();
-}
-
 }  // namespace
-
-LevelFlightTrim trim_level_flight(const eom::Environment& env, const models::F16& f16,
-                                  std::span<const double> parameters,
-                                  const eom::InitialCondition& ic, const TrimOptions& o,
-                                  const models::Perturbations& perturbations) {
-  const Eigen::Vector3d lo(o.alpha_min_rad, -1.0, 0.0);
-  const Eigen::Vector3d hi(o.alpha_max_rad, 1.0, 1.0);
-  Eigen::Vector3d x(ic.euler_rad[1], parameters[models::f16::kLongStickTrim],
-                    parameters[models::f16::kThrottleTrim]);
-  const Unknowns names{unknown_name(0), unknown_name(1), unknown_name(2)};
-  int it = 0;
-  const TrimEvaluation e = newton(
-      names, lo, hi, o, x, it,
-      [&](const Eigen::Vector3d& p) {
-        return evaluate_trim(env, f16, parameters, ic, p[0], p[1], p[2], perturbations);
-      },
-      [](int i, double v) { return describe(i, v); });
-
-  LevelFlightTrim t = converged(e, x[0], it);
-  t.long_stick = x[1];
-  t.throttle = x[2];
-
-  add_trim_controls(env, f16, parameters, ic, x, perturbations, t);
-  return t;
-}
 
 namespace {
 
@@ -330,8 +219,8 @@ TrimEvaluation evaluate_level(const eom::Environment& env, const models::Vehicle
   run.parameter_tangents = &tangents;
   eom::Snapshot<AD> s;
   TrimEvaluation out = evaluate_at(env, vehicle, run, y, dy, s);
-  // Read from this evaluation, as the compiled F-16's trim reads alpha and EAS; the pitch is
-  // the unknown itself, not its round trip through the attitude quaternion.
+  // Read from this evaluation, as alpha and EAS are; the pitch is the unknown itself, not its
+  // round trip through the attitude quaternion.
   const std::vector<models::FlightSignal> wanted = result_signals(d);
   signal_values.resize(wanted.size());
   for (std::size_t i = 0; i < wanted.size(); ++i) {

@@ -1,17 +1,19 @@
 #pragma once
-// Trim of the F-16 for straight, wings-level, unaccelerated flight at a case's initial point
-// over the rotating WGS-84 Earth, as NASA's participants trim before cases 11-16.
+// Trim of a vehicle file that declares it ([trim] equations = level, docs/trim-general.md) for
+// straight, wings-level, unaccelerated flight at a case's initial point over the rotating
+// WGS-84 Earth, as NASA's participants trim the F-16 before cases 11-16.
 //
-// Unknowns: pitch theta (= alpha, because the flight path is level and beta = phi = 0), the
-// longitudinal stick trim and the throttle trim; aileron = rudder = 0 (pilot inputs zero, SAS and
-// autopilot off). Residuals, from eom::derivatives at the state eom::initial_state builds:
+// Unknowns: pitch theta (= alpha, because the flight path is level and beta = phi = 0) and the
+// two controls the vehicle declares (the F-16's longitudinal stick and throttle trims, with its
+// SAS and autopilot held off). Residuals, from eom::derivatives at the state eom::initial_state
+// builds:
 //   u', w'  the Earth-relative acceleration as seen in the local NED frame, in body x and z.
 //           Its NED components are the rates of V_N, V_E, V_D along the path, so with the body
 //           x-z plane vertical these two are "speed constant" and "height rate constant"; they
 //           do not depend on the body-rate convention of the initial condition (an inertial
 //           body-axis u' would carry omega x v terms that differ between sim_04 and sim_05).
 //   q'      the pitch angular acceleration (relative to inertial space).
-// Throttle controls u', pitch controls w' (lift) and the stick controls q'. The lateral
+// The F-16's throttle controls u', pitch controls w' (lift) and the stick controls q'. The lateral
 // accelerations are not unknowns' business: a level great circle turns relative to NED.
 // Solved by Newton with the exact AD Jacobian.
 #include <span>
@@ -23,7 +25,7 @@
 
 #include "models/eom/initial_state.hpp"
 #include "models/eom/rigid_body.hpp"
-#include "models/vehicles/f16.hpp"
+#include "models/vehicles/vehicle.hpp"
 
 namespace gnomon::trim {
 
@@ -36,64 +38,40 @@ class TrimError : public std::runtime_error {
 struct TrimOptions {
   double tolerance = 1e-10;  // on max |residual|, SI (m/s^2, rad/s^2)
   int max_iterations = 50;
-  // F16_aero's angle-of-attack breakpoints; its tables clamp outside them.
-  double alpha_min_rad = -10.0 * 3.14159265358979323846 / 180.0;
-  double alpha_max_rad = 45.0 * 3.14159265358979323846 / 180.0;
 };
 
 struct LevelFlightTrim {
   // The unknowns.
   double pitch_rad = 0.0;
-  double long_stick = 0.0;  // fraction, + aft
-  double throttle = 0.0;    // fraction 0..1
-  // What they mean at the trim point.
+  // What it means at the trim point.
   double alpha_rad = 0.0;
-  double elevator_deg = 0.0, aileron_deg = 0.0, rudder_deg = 0.0;
-  double power_lever_pct = 0.0;
   double thrust_N = 0.0;
   double equivalent_airspeed_m_s = 0.0, true_airspeed_m_s = 0.0, mach = 0.0;
   Eigen::Vector3d residual = Eigen::Vector3d::Zero();  // u', w' [m/s^2], q' [rad/s^2]
   int iterations = 0;
-  // A vehicle file's level trim: its two controls (parameters, SI) by name, and the run
-  // parameters the trim leaves (controls trimmed, [trim] result parameters set).
+  // The two controls (parameters, SI) by name, and the run parameters the trim leaves
+  // (controls trimmed, [trim] result parameters set).
   std::vector<std::string> control_names;
   std::vector<double> controls;
   std::vector<double> parameters;
 };
 
-// The unknowns in the order Newton uses them, for messages.
-const char* unknown_name(int i);
-
 // ic gives position, NED velocity, yaw, roll and the body-rate convention; its pitch is the
-// first guess. `parameters` are the F-16's run parameters before trim (F16::initial_parameters);
-// their trims are the first guess for stick and throttle.
-LevelFlightTrim trim_level_flight(const eom::Environment& env, const models::F16& f16,
-                                  std::span<const double> parameters,
-                                  const eom::InitialCondition& ic, const TrimOptions& options = {},
-                                  const models::Perturbations& perturbations = {});
-
-// The same trim for a vehicle that declares it (a vehicle file's [trim] equations = level,
-// docs/trim-general.md): its two controls are the stick and throttle's places, its "during"
-// settings hold while trimming (the loop open), and the result has `parameters` to run from.
-// A vehicle whose right-hand side honours VehicleRunState::parameter_tangents gets the exact
-// Jacobian, as the F-16 above.
+// first guess, and `parameters` (the run's before trim) hold the first guess of the two
+// controls. The vehicle's "during" settings hold while trimming (the loop open), and the result
+// has `parameters` to run from. A vehicle whose right-hand side honours
+// VehicleRunState::parameter_tangents gets the exact Jacobian.
 LevelFlightTrim trim_level_flight(const eom::Environment& env, const models::Vehicle& vehicle,
                                   std::span<const double> parameters,
                                   const eom::InitialCondition& ic, const TrimOptions& options = {},
                                   const models::Perturbations& perturbations = {});
 
-// The residual and its Jacobian with respect to (pitch, stick, throttle) at one point; exposed
-// for tests.
+// The residual and its Jacobian with respect to (pitch, the two controls) at one point.
 struct TrimEvaluation {
   Eigen::Vector3d residual;
   Eigen::Matrix3d jacobian;
   double alpha_rad = 0.0, equivalent_airspeed_m_s = 0.0, true_airspeed_m_s = 0.0, mach = 0.0;
 };
-TrimEvaluation evaluate_trim(const eom::Environment& env, const models::F16& f16,
-                             std::span<const double> parameters, const eom::InitialCondition& ic,
-                             double pitch_rad, double long_stick, double throttle,
-                             const models::Perturbations& perturbations = {});
-
 // The level trim's residual and Jacobian for a vehicle that declares it, at x = (pitch, its
 // first control, its second control), the "during" settings held; exposed for tests.
 TrimEvaluation evaluate_level_trim(const eom::Environment& env, const models::Vehicle& vehicle,

@@ -5,7 +5,6 @@ add_library(gnomon_vehicles STATIC
   dml_port.cpp
   dml_units.cpp
   flight_signals.cpp
-  f16.cpp f16_control_law.cpp
   mass_properties.cpp
 )
 target_link_libraries(gnomon_vehicles PUBLIC gnomon_dml gnomon_environment gnomon_core)

@@ -4,7 +4,6 @@
 
 #include "core/units.hpp"
 #include "models/trim/level_flight.hpp"
-#include "models/vehicles/f16.hpp"
 #include "python/src/bindings.hpp"
 
 namespace gnomon::python {
@@ -26,32 +25,21 @@ void register_trim(py::module_& m) {
           [](const Trim& r) {
             py::dict d;
             d["pitch_deg"] = r.t.pitch_rad / units::deg;
-            if (r.t.control_names.empty()) {
-              d["long_stick"] = r.t.long_stick;
-              d["throttle"] = r.t.throttle;
-            }
             for (std::size_t i = 0; i < r.t.control_names.size(); ++i) {
               d[py::str(r.t.control_names[i])] = r.t.controls[i];
             }
             return d;
           },
-          "pitch_deg, long_stick (fraction, + aft) and throttle (fraction 0..1); for a vehicle\n"
-          "file's level trim pitch_deg and its two controls by parameter name, SI.")
+          "pitch_deg and the level trim's two controls by parameter name, SI (the F-16's\n"
+          "long_stick_trim and throttle_trim, fractions).")
       .def_property_readonly(
           "controls",
           [](const Trim& r) {
             py::dict d;
-            if (r.t.control_names.empty()) {
-              d["elevator_deg"] = r.t.elevator_deg + 0.0;
-              d["aileron_deg"] = r.t.aileron_deg + 0.0;
-              d["rudder_deg"] = r.t.rudder_deg + 0.0;
-              d["power_lever_pct"] = r.t.power_lever_pct;
-            }
             d["thrust_lbf"] = r.t.thrust_N / units::lbf;
             return d;
           },
-          "elevator_deg, aileron_deg, rudder_deg, power_lever_pct and thrust_lbf at the trim\n"
-          "(a vehicle file's level trim: thrust_lbf only).")
+          "thrust_lbf at the trim (the vehicle's [columns] give its control deflections).")
       .def_property_readonly(
           "air_data",
           [](const Trim& r) {
@@ -77,30 +65,26 @@ void register_trim(py::module_& m) {
           "iterations", [](const Trim& r) { return r.t.iterations; }, "Newton iterations taken.")
       .def("__repr__", [](const Trim& r) {
         return "<gnomon.TrimResult " + r.case_id + ": pitch " +
-               std::to_string(r.t.pitch_rad / units::deg) + " deg, " +
-               (r.t.control_names.empty() ? std::string("throttle") : r.t.control_names.back()) +
-               " " +
-               std::to_string(r.t.control_names.empty() ? r.t.throttle : r.t.controls.back()) + ">";
+               std::to_string(r.t.pitch_rad / units::deg) + " deg, " + r.t.control_names.back() +
+               " " + std::to_string(r.t.controls.back()) + ">";
       });
 
   m.def(
       "trim",
       [](const Case& c) {
         const simulator::Scenario& s = *c.scenario;
-        const auto* f16 = dynamic_cast<const models::F16*>(s.vehicle.get());
-        if (!f16 && !s.vehicle->trim_declaration().level) {
+        if (!s.vehicle->trim_declaration().level) {
           throw py::value_error(s.path + ": vehicle " + s.vehicle->name() +
-                                " has no trim (trim() is the level-flight trim: the F-16, or a "
-                                "vehicle file with [trim] equations = level)");
+                                " has no trim (trim() is the level-flight trim of a vehicle file "
+                                "with [trim] equations = level)");
         }
         Trim r{s.id, {}};
         py::gil_scoped_release release;
         eom::InitialCondition ic = s.initial;
         ic.euler_rad[1] = 0.0;
         try {
-          r.t = f16 ? trim::trim_level_flight(s.environment, *f16, f16->initial_parameters(), ic)
-                    : trim::trim_level_flight(s.environment, *s.vehicle,
-                                              s.vehicle->initial_parameters(), ic);
+          r.t = trim::trim_level_flight(s.environment, *s.vehicle, s.vehicle->initial_parameters(),
+                                        ic);
         } catch (const trim::TrimError& e) {
           throw trim::TrimError(s.path + ": " + e.what());
         }

@@ -142,26 +142,7 @@ TEST(CaseSchema, ListsOnlyWhatTheReadersRead) {
         {"planet.harmonics_file", gfc},
         {"planet.harmonics_degree", "2"}}},
       {"atmos_01", {{"stop.when", "altitudeMsl_ft below 100"}, {"stop.ground_impact", "false"}}},
-      {"atmos_11",
-       {{"vehicle.stability_augmentation", "off"},
-        {"vehicle.autopilot", "off"},
-        {"vehicle.lateral_offset_ft", "10"},
-        {"vehicle.lateral_deviation", "cross_track"},
-        {"vehicle.cross_track_feedback", "off"},
-        {"vehicle.controller_rates", "ned"},
-        {"vehicle.aero_rates", "eci"},
-        {"vehicle.lqr_reference", "design"},
-        {"vehicle.throttle_trim", "0.1"},
-        {"vehicle.long_stick_trim", "-0.1"},
-        {"trim.tolerance", "1e-9"},
-        {"trim.max_iterations", "20"}}},
-      {"atmos_11",
-       {{"vehicle.lateral_deviation", "none"},
-        {"vehicle.controller_rates", "eci"},
-        {"vehicle.aero_rates", "ned"},
-        {"vehicle.circle", "pole"}}},
-      {"atmos_11",
-       {{"vehicle.lateral_deviation", "cross_track"}, {"vehicle.cross_track_feedback", "on"}}},
+      {"atmos_11", {{"trim.tolerance", "1e-9"}, {"trim.max_iterations", "20"}}},
       {"navion_turn",
        {{"trim.airspeed_m_s", "40"}, {"trim.hold", "rudder"}, {"trim.free", "flight_path_angle"}}},
       {"navion_turn", {{"trim.free", "airspeed"}}},
@@ -294,10 +275,11 @@ TEST(CaseSchema, AValueOutsideTheAllowedOnesIsRefused) {
   EXPECT_EQ(error_of(std::string(kGood) + "[stop]\nground_impact = yes\n"),
             "x.case:13: ground_impact: \"yes\" is not one of true, false");
   EXPECT_EQ(error_of(with("file = vehicles/brick.vehicle", "type = glider")),
-            "x.case:9: type: \"glider\" is not one of file, f16");
+            "x.case:9: type: \"glider\" is not one of file");
   // A key that depends on the type, before the bad type: the type is the error.
-  EXPECT_EQ(error_of(with("file = vehicles/brick.vehicle", "prop_model = p.dml\ntype = glider")),
-            "x.case:10: type: \"glider\" is not one of file, f16");
+  EXPECT_EQ(error_of(with("file = vehicles/brick.vehicle",
+                          "file = vehicles/brick.vehicle\ntype = glider")),
+            "x.case:10: type: \"glider\" is not one of file");
 }
 
 TEST(CaseSchema, AQuantityNeedsOneOfItsUnits) {
@@ -321,20 +303,25 @@ TEST(CaseSchema, AKeyOfAnotherVehicleOrModelIsRefused) {
   EXPECT_EQ(error_of(std::string(kGood) + "autopilot = on\n")
                 .rfind("x.case:12: autopilot: " + not_a_key, 0),
             0u);
-  EXPECT_EQ(error_of(with("file = vehicles/brick.vehicle", "type = f16\ncoast_time_s = 3")),
-            "x.case:10: coast_time_s: unknown key in [vehicle] (gnomon help case-file lists the "
-            "keys)");
   EXPECT_EQ(error_of(std::string(kGood) + "[environment]\nscale_height_m = 3\n"),
             "x.case:13: scale_height_m: only with atmosphere = exponential (this case has us1976)");
-  // [trim] is the F-16's and the vehicle files' (docs/trim-general.md); its steady-flight keys
-  // are the vehicle files' only.
+  // [trim] is the vehicle files' (docs/trim-general.md).
   EXPECT_EQ(error_of(std::string(kGood) + "[trim]\n"), "");
-  EXPECT_EQ(error_of(with("file = vehicles/brick.vehicle\naero_model = none\ninertia_model = "
-                          "brick_inertia.dml",
-                          "type = f16\naero_model = F16_aero.dml\nprop_model = F16_prop.dml\n"
-                          "inertia_model = F16_inertia.dml\ncontrol_model = F16_control.dml\n"
-                          "[trim]\nturn_rate_deg_s = 3")),
-            "x.case:15: turn_rate_deg_s: only with type = file (this case has f16)");
+}
+
+// The compiled F-16 (type = f16) was removed in issue 16: a case that still names it gets one
+// line at the type's line saying which file to fly instead, before any of its old keys is
+// reported as unknown.
+TEST(CaseSchema, TheRemovedCompiledF16NamesItsVehicleFile) {
+  const std::string m =
+      error_of(with("file = vehicles/brick.vehicle\naero_model = none\ninertia_model = "
+                    "brick_inertia.dml",
+                    "type = f16\naero_model = F16_aero.dml\nprop_model = F16_prop.dml\n"
+                    "inertia_model = F16_inertia.dml\ncontrol_model = F16_control.dml\n"
+                    "cg_percent_mac = 25"));
+  EXPECT_EQ(m.rfind("x.case:9: type: ", 0), 0u) << m;
+  EXPECT_NE(m.find("use file = vehicles/f16.vehicle"), std::string::npos) << m;
+  EXPECT_EQ(m.find('\n'), std::string::npos) << m;
 }
 
 TEST(CaseSchema, SectionNamesAreWhereTheyBelong) {
@@ -370,14 +357,14 @@ TEST(CaseSchema, DocumentedDefaultsAreTheReadersDefaults) {
   const std::string sphere = tmp.write("sphere.case", kGood);
   const std::string turbulent = tmp.write(
       "turbulent.case", std::string(kGood) + "[turbulence]\nmodel = dryden\nintensity = light\n");
-  const std::string f16 = tmp.write(
-      "f16.case",
-      with("file = vehicles/brick.vehicle\naero_model = none\ninertia_model = brick_inertia.dml",
-           "type = f16\naero_model = F16_aero.dml\nprop_model = F16_prop.dml\n"
-           "inertia_model = F16_inertia.dml\ncontrol_model = F16_control.dml\n"
-           "[trim]"));
+  const std::string f16 =
+      tmp.write("f16.case", with("file = vehicles/brick.vehicle\naero_model = none\ninertia_model "
+                                 "= brick_inertia.dml",
+                                 "file = vehicles/f16.vehicle\n[trim]"));
   using Read = std::function<double(const CaseSpec&)>;
-  const auto f16_config = [](const CaseSpec& c) { return std::get<F16Spec>(c.vehicle).config; };
+  const auto trim_options = [](const CaseSpec& c) {
+    return std::get<FileVehicleSpec>(c.vehicle).trim->options;
+  };
   const std::vector<std::tuple<std::string, std::string, Read>> checks = {
       {sphere, "case.output_interval", [](const CaseSpec& c) { return c.output_interval_s; }},
       {sphere, "initial.velocity_ned",
@@ -407,29 +394,9 @@ TEST(CaseSchema, DocumentedDefaultsAreTheReadersDefaults) {
        [](const CaseSpec& c) { return c.environment.turbulence.sample_interval_s; }},
       {turbulent, "turbulence.seed",
        [](const CaseSpec& c) { return double(c.environment.turbulence.seed); }},
-      {f16, "vehicle.cg_percent_mac",
-       [&](const CaseSpec& c) { return f16_config(c).cg_percent_mac; }},
-      {f16, "vehicle.stability_augmentation",
-       [&](const CaseSpec& c) { return double(f16_config(c).sas_on); }},
-      {f16, "vehicle.autopilot",
-       [&](const CaseSpec& c) { return double(f16_config(c).autopilot_on); }},
-      {f16, "vehicle.circle", [&](const CaseSpec& c) { return double(f16_config(c).circle_pole); }},
-      {f16, "vehicle.base_course_command",
-       [&](const CaseSpec& c) { return f16_config(c).base_course_command_rad; }},
-      {f16, "vehicle.lateral_offset",
-       [&](const CaseSpec& c) { return f16_config(c).lateral_offset_m; }},
-      {f16, "vehicle.lateral_deviation",
-       [&](const CaseSpec& c) { return double(f16_config(c).cross_track_state); }},
-      {f16, "vehicle.controller_rates",
-       [&](const CaseSpec& c) { return double(int(f16_config(c).controller_rates)); }},
-      {f16, "vehicle.aero_rates",
-       [&](const CaseSpec& c) { return double(int(f16_config(c).aero_rates)); }},
-      {f16, "vehicle.lqr_reference",
-       [&](const CaseSpec& c) { return double(int(f16_config(c).lqr_reference)); }},
-      {f16, "trim.tolerance",
-       [](const CaseSpec& c) { return std::get<F16Spec>(c.vehicle).trim->tolerance; }},
+      {f16, "trim.tolerance", [&](const CaseSpec& c) { return trim_options(c).tolerance; }},
       {f16, "trim.max_iterations",
-       [](const CaseSpec& c) { return double(std::get<F16Spec>(c.vehicle).trim->max_iterations); }},
+       [&](const CaseSpec& c) { return double(trim_options(c).max_iterations); }},
   };
   for (const auto& [path, name, read] : checks) {
     SCOPED_TRACE(name);

@@ -19,7 +19,7 @@ check_output "still lists the commands" '^  run CASE ' help
 check_output "prints the [vehicle] section" '^\[vehicle\]  \(required\)$' help case-file
 check_output "prints a quantity with its units" \
   '^  altitude_UNIT +number; UNIT ft, m, km, nmi +required$' help case-file
-check_output "prints a vehicle-type key" 'control_model .*\(only with type = f16\)' \
+check_output "prints a vehicle-type key" '^  file .*\(only with type = file\)' \
   help case-file
 check_output "prints markdown tables" '^\| `body_rate_frame` \| `eci`, `ecef`, `ned`, `wander_azimuth` \|' \
   help case-file --markdown

@@ -1,11 +1,6 @@
-# The F-16 cases (11, 12, 13.1-13.4, 15, 16): vehicle unit tests, whole cases against NASA's
-# envelope, the event log of the command steps and the trim CLI.
-add_executable(f16_vehicle_test
-  ${PROJECT_SOURCE_DIR}/models/vehicles/tests/f16_vehicle_test.cpp)
-target_link_libraries(f16_vehicle_test PRIVATE gnomon_trim GTest::gtest_main)
-target_compile_definitions(f16_vehicle_test PRIVATE
-  GNOMON_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/data")
-gtest_discover_tests(f16_vehicle_test TEST_PREFIX "f16.")
+# The F-16 cases (11, 12, 13.1-13.4, 15, 16), flown by vehicles/f16*.vehicle: whole cases
+# against NASA's envelope, the event log of the command steps and the trim CLI (the vehicle's
+# own physics tests are tests/f16file/f16_physics_test.cpp).
 
 add_executable(f16_cases_test f16_cases_test.cpp)
 target_link_libraries(f16_cases_test PRIVATE gnomon_scenario GTest::gtest_main)

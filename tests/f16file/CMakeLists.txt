@@ -35,3 +35,10 @@ set_tests_properties(f16file.cli.level_trim_keys PROPERTIES PASS_REGULAR_EXPRESS
 add_executable(f16_record_reference record_reference.cpp)
 target_link_libraries(f16_record_reference PRIVATE gnomon_scenario gnomon_linearize)
 target_include_directories(f16_record_reference PRIVATE ${PROJECT_SOURCE_DIR})
+
+# A case still written for the removed compiled F-16 (type = f16): one line naming the file and
+# the line of type = f16 and the vehicle file to fly instead, exit status 2, no output file.
+add_test(NAME f16file.cli.type_f16_refused COMMAND sh -c
+  "rm -f ${CMAKE_CURRENT_BINARY_DIR}/type_f16.csv; $<TARGET_FILE:gnomon> run ${CMAKE_CURRENT_SOURCE_DIR}/data/old_type_f16.case -o ${CMAKE_CURRENT_BINARY_DIR}/type_f16.csv 2>&1; test $? -eq 2 && test ! -e ${CMAKE_CURRENT_BINARY_DIR}/type_f16.csv && echo no-output")
+set_tests_properties(f16file.cli.type_f16_refused PROPERTIES PASS_REGULAR_EXPRESSION
+  "old_type_f16\\.case:10: type: the compiled F-16 \\(type = f16\\) is gone; use file = vehicles/f16\\.vehicle .*no-output")

@@ -39,8 +39,10 @@ void record(const std::string& id) {
   std::printf("case %s\n", sc.id.c_str());
   if (sc.trim) {
     std::printf("trim pitch_rad %.17g\n", sc.trim->pitch_rad);
-    std::printf("trim long_stick %.17g\n", sc.trim->long_stick);
-    std::printf("trim throttle %.17g\n", sc.trim->throttle);
+    // The level trim's two controls, the F-16's stick and throttle trims (the compiled F-16
+    // had them as fields of their own when the reference was recorded).
+    std::printf("trim long_stick %.17g\n", sc.trim->controls.at(0));
+    std::printf("trim throttle %.17g\n", sc.trim->controls.at(1));
   }
   const gnomon::validation::Table table = runner::run_to_table(sc);
   for (std::size_t i = 0; i < table.names.size(); ++i)
