@@ -27,11 +27,8 @@ WHAT = {
     "F16AeroAD": "F16_aero, one full evaluation with AD",
     "LargeLoadCompileCheck": "generated 1.57 MB aero database: load, compile and check",
     "LargeEvaluate": "generated 1.57 MB aero database (357 variables, 170 tables), one evaluation",
-    "Rhs/compiled_atmos_11": "right-hand side, compiled F-16 (models/vehicles/f16.cpp), case 11",
     "Rhs/file_atmos_11": "right-hand side, vehicles/f16.vehicle, case 11",
-    "Rhs/compiled_atmos_13p1": "right-hand side, compiled F-16, SAS and autopilot (case 13.1)",
     "Rhs/file_atmos_13p1": "right-hand side, vehicles/f16.vehicle, SAS and autopilot (case 13.1)",
-    "JacobianAD/compiled_atmos_13p1": "Jacobian (AD), compiled F-16, case 13.1",
     "JacobianAD/file_atmos_13p1": "Jacobian (AD), vehicles/f16.vehicle, case 13.1",
     "Rhs/sphere_atmos_06": "right-hand side, sphere (case 6)",
     "Rhs/cannonball_atmos_09": "right-hand side, cannonball (case 9)",
@@ -53,8 +50,6 @@ WHAT = {
     "Sensitivities10ByAD": "case 13.1, the same with 10 parameters whose df/dp is all by AD",
     "PlainRun17": "case 17, one run (200 s, 2001 rows)",
     "Sensitivities10Initial17": "case 17, the same run with forward sensitivities for 10 initial conditions",
-    "PlainRunFile": "case 13.1 flown by vehicles/f16.vehicle (bench/atmos_13p1_file.case), one run",
-    "Sensitivities10File": "the same with forward sensitivities for the 10 parameters (the CG by F16_inertia:vrsPositionOfCM)",
     "Sensitivities10Setup": "case 13.1, building those 10 parameters' 20 perturbed scenarios (trims)",
     "GradientF16Aero": "case 13.1, the gradient of the altitude at 20 s by F16_aero's 744 table points (adjoint)",
 }
@@ -84,19 +79,11 @@ def main():
     out = subprocess.run(command, check=True, capture_output=True, text=True).stdout
     print("| benchmark | what | CPU time per call (median of 5) |")
     print("|---|---|---|")
-    medians = {}
     for b in json.loads(out)["benchmarks"]:
         if b.get("aggregate_name") != "median":
             continue
         name = b["run_name"]
-        medians[name] = b["cpu_time"] * SCALE[b["time_unit"]]
         print(f"| `{name}` | {WHAT.get(name, name)} | {microseconds(b['cpu_time'], b['time_unit'])} |")
-    # f16_file_bench: each vehicle-file row over its compiled twin (the issue-16 bar is 1.3).
-    for name, t in medians.items():
-        twin = name.replace("/file_", "/compiled_")
-        if twin != name and twin in medians:
-            print(f"| `{name}` / `{twin}` | cost of the vehicle file over the compiled F-16 "
-                  f"| {t / medians[twin]:.2f}x |")
 
 
 if __name__ == "__main__":

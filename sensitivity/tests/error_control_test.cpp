@@ -88,7 +88,7 @@ const std::vector<std::string>& case13p1_parameters() {
   static const std::vector<std::string> p = {
       "initial.altitude_ft",    "initial.euler_deg[0]",
       "initial.euler_deg[2]",   "initial.body_rate_deg_s[0]",
-      "vehicle.cg_percent_mac", "event.altitude_step.altitude_command_ft"};
+      "F16_inertia:vrsPositionOfCM", "event.altitude_step.altitude_command_ft"};
   return p;
 }
 
