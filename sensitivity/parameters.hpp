@@ -43,7 +43,7 @@ struct Problem {
   // The sensitivities' local errors in the integrator's step-size control, with tolerances
   // this factor looser than the state's (relative rtol x factor, absolute atol x factor /
   // max(|p_j|, 1)): at 10 case 17's sensitivities stay within 1e-7 of a run at factor 0.1 (case
-  // 13.1's within 5e-7) and case 13.1 takes 30 % fewer steps (docs/sensitivity.md, Cost;
+  // 13.1's within 7.4e-7) and case 13.1 takes 30 % fewer steps (docs/sensitivity.md, Cost;
   // error_control_test.cpp).
   bool error_control = true;
   double tolerance_factor = 10.0;
