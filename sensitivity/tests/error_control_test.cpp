@@ -13,6 +13,7 @@
 
 #include "scenario/scenario_builder.hpp"
 #include "sensitivity/run.hpp"
+#include "sensitivity/tests/fd_check.hpp"
 
 namespace gnomon::sensitivity {
 namespace {
@@ -29,17 +30,6 @@ Rows rows_of(const Problem& p) {
               r.derivatives.emplace_back(d.begin(), d.end());
             }).run.result.stats.steps;
   return r;
-}
-
-// The components of one vector (..._X/_Y/_Z, _L/_M/_N, _Yaw/_Pitch/_Roll) share a scale.
-std::string vector_of(const std::string& column) {
-  const auto k = column.find_last_of('_');
-  if (k == std::string::npos) return column;
-  const std::string suffix = column.substr(k + 1);
-  for (const char* c : {"X", "Y", "Z", "L", "M", "N", "Yaw", "Pitch", "Roll"}) {
-    if (suffix == c) return column.substr(0, k);
-  }
-  return column;
 }
 
 // Per parameter, the largest difference between `a` and the reference `ref` over every row and
@@ -59,7 +49,7 @@ std::vector<Worst> worst_differences(const Problem& p, const Rows& ref, const Ro
     for (std::size_t c = 0; c < columns; ++c) {
       double scale = 0.0, value_scale = 1.0, err = 0.0;
       for (std::size_t o = 0; o < columns; ++o) {
-        if (vector_of(names[o]) != vector_of(names[c])) continue;
+        if (testing::vector_of(names[o]) != testing::vector_of(names[c])) continue;
         for (const auto& r : ref.derivatives) scale = std::max(scale, std::abs(r[j * columns + o]));
         for (const auto& r : ref.values) value_scale = std::max(value_scale, std::abs(r[o]));
       }
