@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bench/case_state.hpp"
+#include "bench/rhs_timing.hpp"
 #include "scenario/scenario_builder.hpp"
 #include "simulator/run.hpp"
 #include "solvers/fd_jacobian.hpp"
@@ -32,18 +33,7 @@ void Rhs(benchmark::State& state, const char* id) {
   std::string error;
   const auto s = make_setup(id, error);
   if (!s) return state.SkipWithError(error.c_str());
-  std::vector<double> ydot(s->y.size());
-  // A solver never asks twice at one state; alternating between two keeps a vehicle that reuses
-  // work at an unchanged state (the rocket's inertia model) from looking faster than it is.
-  std::vector<double> y2 = s->y;
-  for (double& v : y2) v = v * (1.0 + 1e-9) + 1e-12;
-  bool other = false;
-  for (auto _ : state) {
-    s->system.rhs(s->t, other ? y2 : s->y, ydot);
-    other = !other;
-    benchmark::DoNotOptimize(ydot.data());
-    benchmark::ClobberMemory();
-  }
+  gnomon::bench::time_rhs(state, *s);
 }
 BENCHMARK_CAPTURE(Rhs, sphere_atmos_06, "atmos_06");
 BENCHMARK_CAPTURE(Rhs, cannonball_atmos_09, "atmos_09");

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "bench/case_state.hpp"
+#include "bench/rhs_timing.hpp"
 
 namespace {
 
@@ -17,18 +18,7 @@ void Rhs(benchmark::State& state, const char* id) {
   std::string error;
   const auto s = gnomon::bench::fly_one_second(id, error);
   if (!s) return state.SkipWithError(error.c_str());
-  std::vector<double> ydot(s->y.size());
-  // Alternating between two states, as bench/eom_bench.cpp does: no cache of the last input
-  // helps.
-  std::vector<double> y2 = s->y;
-  for (double& v : y2) v = v * (1.0 + 1e-9) + 1e-12;
-  bool other = false;
-  for (auto _ : state) {
-    s->system.rhs(s->t, other ? y2 : s->y, ydot);
-    other = !other;
-    benchmark::DoNotOptimize(ydot.data());
-    benchmark::ClobberMemory();
-  }
+  gnomon::bench::time_rhs(state, *s);
 }
 BENCHMARK_CAPTURE(Rhs, file_atmos_11, "atmos_11");
 BENCHMARK_CAPTURE(Rhs, file_atmos_13p1, "atmos_13p1");

@@ -17,6 +17,16 @@ void count(benchmark::State& state, const gnomon::solvers::IntegratorStats& s) {
   state.counters["newton"] = static_cast<double>(s.newton_iters);
 }
 
+void time_sensitivities(benchmark::State& state, const gnomon::sensitivity::Problem& p) {
+  for (auto _ : state) {
+    std::size_t rows = 0;
+    const auto r = gnomon::sensitivity::run(
+        p, [&](std::span<const double>, std::span<const double>) { ++rows; });
+    benchmark::DoNotOptimize(rows);
+    count(state, r.run.result.stats);
+  }
+}
+
 const std::vector<std::string>& ten_parameters() {
   static const std::vector<std::string> p = {
       "initial.altitude_ft",          "initial.velocity_ned_ft_s[0]",
@@ -41,13 +51,7 @@ BENCHMARK(PlainRun)->Unit(benchmark::kMillisecond);
 void Sensitivities10(benchmark::State& state) {
   const gnomon::sensitivity::Problem p = gnomon::sensitivity::make_problem(
       gnomon::runner::resolve_case_path("atmos_13p1"), {}, ten_parameters());
-  for (auto _ : state) {
-    std::size_t rows = 0;
-    const auto r = gnomon::sensitivity::run(
-        p, [&](std::span<const double>, std::span<const double>) { ++rows; });
-    benchmark::DoNotOptimize(rows);
-    count(state, r.run.result.stats);
-  }
+  time_sensitivities(state, p);
 }
 BENCHMARK(Sensitivities10)->Unit(benchmark::kMillisecond);
 
@@ -71,13 +75,7 @@ const std::vector<std::string>& ten_ad_parameters() {
 void Sensitivities10ByAD(benchmark::State& state) {
   const gnomon::sensitivity::Problem p = gnomon::sensitivity::make_problem(
       gnomon::runner::resolve_case_path("atmos_13p1"), {}, ten_ad_parameters());
-  for (auto _ : state) {
-    std::size_t rows = 0;
-    const auto r = gnomon::sensitivity::run(
-        p, [&](std::span<const double>, std::span<const double>) { ++rows; });
-    benchmark::DoNotOptimize(rows);
-    count(state, r.run.result.stats);
-  }
+  time_sensitivities(state, p);
 }
 BENCHMARK(Sensitivities10ByAD)->Unit(benchmark::kMillisecond);
 
@@ -117,13 +115,7 @@ BENCHMARK(PlainRun17)->Unit(benchmark::kMillisecond);
 void Sensitivities10Initial17(benchmark::State& state) {
   const gnomon::sensitivity::Problem p = gnomon::sensitivity::make_problem(
       gnomon::runner::resolve_case_path("atmos_17"), {}, ten_initial_conditions());
-  for (auto _ : state) {
-    std::size_t rows = 0;
-    const auto r = gnomon::sensitivity::run(
-        p, [&](std::span<const double>, std::span<const double>) { ++rows; });
-    benchmark::DoNotOptimize(rows);
-    count(state, r.run.result.stats);
-  }
+  time_sensitivities(state, p);
 }
 BENCHMARK(Sensitivities10Initial17)->Unit(benchmark::kMillisecond);
 
