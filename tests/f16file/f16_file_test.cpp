@@ -41,6 +41,16 @@ struct Recorded {
   std::map<std::string, Eigen::MatrixXd> matrices;  // A, B, C, D
 };
 
+// "ROWS COLS" and the entries row by row.
+Eigen::MatrixXd read_matrix(std::istringstream& ss) {
+  Eigen::Index rows = 0, cols = 0;
+  ss >> rows >> cols;
+  Eigen::MatrixXd m(rows, cols);
+  for (Eigen::Index i = 0; i < rows; ++i)
+    for (Eigen::Index j = 0; j < cols; ++j) ss >> m(i, j);
+  return m;
+}
+
 std::map<std::string, Recorded> read_reference() {
   const std::string path = std::string(GNOMON_F16FILE_DATA_DIR) + "/compiled_f16_reference.txt";
   std::ifstream in(path);
@@ -76,12 +86,8 @@ std::map<std::string, Recorded> read_reference() {
       while (ss >> name) c->inputs.push_back(name);
       ss.clear();  // the loop ends on the end of the line
     } else if (kind == "matrix") {
-      Eigen::Index rows = 0, cols = 0;
-      ss >> name >> rows >> cols;
-      Eigen::MatrixXd m(rows, cols);
-      for (Eigen::Index i = 0; i < rows; ++i)
-        for (Eigen::Index j = 0; j < cols; ++j) ss >> m(i, j);
-      c->matrices[name] = m;
+      ss >> name;
+      c->matrices[name] = read_matrix(ss);
     }
     if (ss.fail()) throw std::runtime_error(path + ": bad line: " + line);
   }
