@@ -221,33 +221,48 @@ void Tangent::row_tangent(double t, std::span<const double> y, std::span<const d
 // position's share of the derivative (the altitude error an autopilot feeds back) to 1e-3.
 void Tangent::extra_tangent(double t, std::span<const double> y, std::span<const double> sj,
                             const Param& p, std::span<double> drow) {
-  const std::size_t nasa = cols_ad_.size();
-  for (std::size_t c = nasa; c < columns_; ++c) drow[c] = 0.0;
-  const std::size_t slots = row_run_.parameters.size();
+  for (std::size_t c = cols_ad_.size(); c < columns_; ++c) drow[c] = 0.0;
   for (const bool position : {true, false}) {
-    double ratio = 0.0;
-    for (std::size_t k = position ? 0 : 3; k < (position ? 3 : n_); ++k) {
-      const double size = position ? 1e4 : std::max(std::abs(y[k]), 1.0);
-      ratio = std::max(ratio, std::abs(sj[k]) / size);
-    }
     const bool parameters = !position && p.by_ad;
-    for (std::size_t k = 0; parameters && k < slots; ++k) {
-      ratio = std::max(ratio, std::abs(p.dparam[k]) / std::max(std::abs(run_.parameters[k]), 1.0));
+    const double ratio = block_ratio(position, parameters, y, sj, p);
+    if (ratio > 0.0) difference_block(position, parameters, 1e-5 / ratio, t, y, sj, p, drow);
+  }
+}
+
+// The largest |direction| / size over the block's components (the position's size taken as
+// 1e4 m, not its ECEF magnitude), and over the run parameters when they move with the block.
+double Tangent::block_ratio(bool position, bool parameters, std::span<const double> y,
+                            std::span<const double> sj, const Param& p) const {
+  double ratio = 0.0;
+  for (std::size_t k = position ? 0 : 3; k < (position ? 3 : n_); ++k) {
+    const double size = position ? 1e4 : std::max(std::abs(y[k]), 1.0);
+    ratio = std::max(ratio, std::abs(sj[k]) / size);
+  }
+  if (!parameters) return ratio;
+  for (std::size_t k = 0; k < run_.parameters.size(); ++k) {
+    ratio = std::max(ratio, std::abs(p.dparam[k]) / std::max(std::abs(run_.parameters[k]), 1.0));
+  }
+  return ratio;
+}
+
+// Adds the central difference of the extra columns along the block's part of s_j (and dparam)
+// with step e.
+void Tangent::difference_block(bool position, bool parameters, double e, double t,
+                               std::span<const double> y, std::span<const double> sj,
+                               const Param& p, std::span<double> drow) {
+  const auto at = [&](double sign, std::span<double> ys, std::span<double> row) {
+    for (std::size_t k = 0; k < n_; ++k) {
+      ys[k] = y[k] + ((k < 3) == position ? sign * e * sj[k] : 0.0);
     }
-    if (!(ratio > 0.0)) continue;
-    const double e = 1e-5 / ratio;
-    const auto at = [&](double sign, std::span<double> ys, std::span<double> row) {
-      for (std::size_t k = 0; k < n_; ++k) {
-        ys[k] = y[k] + ((k < 3) == position ? sign * e * sj[k] : 0.0);
-      }
-      for (std::size_t k = 0; k < slots; ++k) {
-        row_run_.parameters[k] = run_.parameters[k] + (parameters ? sign * e * p.dparam[k] : 0.0);
-      }
-      simulator::output_row(sc_.environment, *sc_.vehicle, row_run_, t, ys, row, ydot_row_);
-    };
-    at(+1.0, ya_plus_, row_a_);
-    at(-1.0, ya_minus_, row_b_);
-    for (std::size_t c = nasa; c < columns_; ++c) drow[c] += (row_a_[c] - row_b_[c]) / (2.0 * e);
+    for (std::size_t k = 0; k < row_run_.parameters.size(); ++k) {
+      row_run_.parameters[k] = run_.parameters[k] + (parameters ? sign * e * p.dparam[k] : 0.0);
+    }
+    simulator::output_row(sc_.environment, *sc_.vehicle, row_run_, t, ys, row, ydot_row_);
+  };
+  at(+1.0, ya_plus_, row_a_);
+  at(-1.0, ya_minus_, row_b_);
+  for (std::size_t c = cols_ad_.size(); c < columns_; ++c) {
+    drow[c] += (row_a_[c] - row_b_[c]) / (2.0 * e);
   }
 }
 

@@ -107,6 +107,11 @@ class Tangent {
                    std::span<double> drow);
   void extra_tangent(double t, std::span<const double> y, std::span<const double> sj,
                      const Param& p, std::span<double> drow);
+  double block_ratio(bool position, bool parameters, std::span<const double> y,
+                     std::span<const double> sj, const Param& p) const;
+  void difference_block(bool position, bool parameters, double e, double t,
+                        std::span<const double> y, std::span<const double> sj, const Param& p,
+                        std::span<double> drow);
   // The largest step e such that e |s_j| stays 1e-7 of every component's own size.
   double direction_step(std::span<const double> y, std::span<const double> v) const;
 
