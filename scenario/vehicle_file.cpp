@@ -216,6 +216,23 @@ std::vector<SpecWire> read_pairs(const CaseFile& cf, std::string_view section) {
 
 // [trim]: control = PARAMETER and free = airspeed|flight_path_angle, each repeatable; checked
 // against the parameters when the vehicle is loaded.
+void read_trim_during_or_result(const CaseFile& cf, const CaseEntry& e, models::SpecTrim& t) {
+  std::istringstream ss(e.value);
+  std::string target, value, extra;
+  ss >> target >> value;
+  if (target.empty() || value.empty() || (ss >> extra)) {
+    cf.fail(e, e.key == "during" ? "expected 'PARAMETER VALUE' (VALUE in its unit)"
+                                 : "expected 'PARAMETER SIGNAL'");
+  }
+  (e.key == "during" ? t.during : t.results).push_back(SpecWire{target, value, e.line});
+}
+
+// A key that names one value and may appear once.
+void read_trim_once(const CaseFile& cf, const CaseEntry& e, SpecWire& into) {
+  if (!into.source.empty()) cf.fail(e, "given twice in its section");
+  into = SpecWire{"", e.value, e.line};
+}
+
 models::SpecTrim read_trim(const CaseFile& cf) {
   models::SpecTrim t;
   for (const CaseEntry* e : cf.entries_in("trim")) {
@@ -230,27 +247,69 @@ models::SpecTrim read_trim(const CaseFile& cf) {
       if (e->value != "steady" && e->value != "level") {
         cf.fail(*e, "\"" + e->value + "\": equations is steady or level");
       }
-      if (!t.equations.source.empty()) cf.fail(*e, "given twice in its section");
-      t.equations = SpecWire{"", e->value, e->line};
+      read_trim_once(cf, *e, t.equations);
     } else if (e->key == "pitch_limits_deg") {
       const std::vector<double> v = numbers_of(cf, *e);
       if (v.size() != 2 || !(v[0] < v[1])) cf.fail(*e, "expected 'MIN MAX' with MIN < MAX");
-      if (!t.pitch_limits.source.empty()) cf.fail(*e, "given twice in its section");
-      t.pitch_limits = SpecWire{"", e->value, e->line};
+      read_trim_once(cf, *e, t.pitch_limits);
     } else if (e->key == "during" || e->key == "result") {
-      std::istringstream ss(e->value);
-      std::string target, value, extra;
-      ss >> target >> value;
-      if (target.empty() || value.empty() || (ss >> extra)) {
-        cf.fail(*e, e->key == "during" ? "expected 'PARAMETER VALUE' (VALUE in its unit)"
-                                       : "expected 'PARAMETER SIGNAL'");
-      }
-      (e->key == "during" ? t.during : t.results).push_back(SpecWire{target, value, e->line});
+      read_trim_during_or_result(cf, *e, t);
     } else {
       unknown_key(cf, *e, "control, free, equations, pitch_limits_deg, during, result");
     }
   }
   return t;
+}
+
+bool wants_name(const CaseSection& s) {
+  return s.section == "model" || s.section == "parameter" || s.section == "state" ||
+         s.section == "event" || s.section == "linear_input";
+}
+
+void check_section_header(const CaseFile& cf, const CaseSection& s) {
+  const bool named = !s.name.empty();
+  if (s.section != "vehicle" && s.section != "outputs" && s.section != "columns" &&
+      s.section != "trim" && !wants_name(s)) {
+    cf.fail(s,
+            "unknown section (known: [vehicle], [model NAME], [outputs], [parameter NAME], "
+            "[state NAME], [event NAME], [columns], [trim], [linear_input NAME])");
+  }
+  if (wants_name(s) && !named) cf.fail(s, "needs a name: [" + s.section + " NAME]");
+  if (!wants_name(s) && named) cf.fail(s, "[" + s.section + "] takes no name");
+}
+
+void read_vehicle_section(const CaseFile& cf, models::ComposedVehicleSpec& spec) {
+  const auto entries = cf.entries_in("vehicle");
+  check_repeats(cf, entries, {});
+  for (const CaseEntry* e : entries) {
+    if (e->key == "name") {
+      spec.name = e->value;
+    } else if (e->key != "description") {
+      unknown_key(cf, *e, "name, description");
+    }
+  }
+}
+
+void read_section(const CaseFile& cf, const CaseSection& s, models::ComposedVehicleSpec& spec) {
+  if (s.section == "vehicle") {
+    read_vehicle_section(cf, spec);
+  } else if (s.section == "model") {
+    spec.models.push_back(read_model(cf, s));
+  } else if (s.section == "parameter") {
+    spec.parameters.push_back(read_parameter(cf, s));
+  } else if (s.section == "state") {
+    spec.states.push_back(read_state(cf, s));
+  } else if (s.section == "linear_input") {
+    spec.linear_inputs.push_back(read_linear_input(cf, s));
+  } else if (s.section == "event") {
+    spec.events.push_back(read_event(cf, s));
+  } else if (s.section == "outputs") {
+    spec.outputs = read_pairs(cf, "outputs");
+  } else if (s.section == "trim") {
+    spec.trim = read_trim(cf);
+  } else {
+    spec.columns = read_pairs(cf, "columns");
+  }
 }
 
 models::ComposedVehicleSpec read_spec(const CaseFile& cf) {
@@ -259,46 +318,9 @@ models::ComposedVehicleSpec read_spec(const CaseFile& cf) {
   spec.name = fs::path(cf.path()).stem().string();
   bool has_vehicle = false;
   for (const CaseSection& s : cf.sections()) {
-    const bool named = !s.name.empty();
-    const bool wants_name = s.section == "model" || s.section == "parameter" ||
-                            s.section == "state" || s.section == "event" ||
-                            s.section == "linear_input";
-    if (s.section != "vehicle" && s.section != "outputs" && s.section != "columns" &&
-        s.section != "trim" && !wants_name) {
-      cf.fail(s,
-              "unknown section (known: [vehicle], [model NAME], [outputs], [parameter NAME], "
-              "[state NAME], [event NAME], [columns], [trim], [linear_input NAME])");
-    }
-    if (wants_name && !named) cf.fail(s, "needs a name: [" + s.section + " NAME]");
-    if (!wants_name && named) cf.fail(s, "[" + s.section + "] takes no name");
-    if (s.section == "vehicle") {
-      has_vehicle = true;
-      const auto entries = cf.entries_in("vehicle");
-      check_repeats(cf, entries, {});
-      for (const CaseEntry* e : entries) {
-        if (e->key == "name") {
-          spec.name = e->value;
-        } else if (e->key != "description") {
-          unknown_key(cf, *e, "name, description");
-        }
-      }
-    } else if (s.section == "model") {
-      spec.models.push_back(read_model(cf, s));
-    } else if (s.section == "parameter") {
-      spec.parameters.push_back(read_parameter(cf, s));
-    } else if (s.section == "state") {
-      spec.states.push_back(read_state(cf, s));
-    } else if (s.section == "linear_input") {
-      spec.linear_inputs.push_back(read_linear_input(cf, s));
-    } else if (s.section == "event") {
-      spec.events.push_back(read_event(cf, s));
-    } else if (s.section == "outputs") {
-      spec.outputs = read_pairs(cf, "outputs");
-    } else if (s.section == "trim") {
-      spec.trim = read_trim(cf);
-    } else {
-      spec.columns = read_pairs(cf, "columns");
-    }
+    check_section_header(cf, s);
+    has_vehicle = has_vehicle || s.section == "vehicle";
+    read_section(cf, s, spec);
   }
   if (!has_vehicle) throw CaseError(cf.path() + ":1: no [vehicle] section");
   return spec;
@@ -335,6 +357,93 @@ std::string resolve_vehicle_path(const CaseFile& cf, const std::string& name) {
   return (fs::path(data_dir()) / p).string();
 }
 
+namespace {
+
+// The [model NAME] a `NAME<suffix>` key of the case's [vehicle] names.
+models::SpecModel& model_of(const CaseFile& cf, const CaseEntry& e, std::string_view suffix,
+                            models::ComposedVehicleSpec& spec) {
+  const std::string name = e.key.substr(0, e.key.size() - suffix.size());
+  for (auto& m : spec.models) {
+    if (m.name == name) return m;
+  }
+  cf.fail(e, spec.file + " has no [model " + name + "]");
+}
+
+// MODEL_model = FILE | none.
+void override_model_file(const CaseFile& cf, const CaseEntry& e,
+                         models::ComposedVehicleSpec& spec) {
+  models::SpecModel& m = model_of(cf, e, "_model", spec);
+  if (e.value == "none") {
+    spec.models.erase(spec.models.begin() + (&m - spec.models.data()));
+    return;
+  }
+  m.path = resolve_model_path(cf, e.value);
+  std::error_code ec;
+  if (!fs::is_regular_file(m.path, ec)) cf.fail(e, m.path + ": cannot open the file");
+}
+
+// MODEL_override = VAR VALUE, every entry of the key at once.
+void override_model_values(const CaseFile& cf, const CaseEntry& e,
+                           models::ComposedVehicleSpec& spec) {
+  models::SpecModel& m = model_of(cf, e, "_override", spec);
+  try {
+    for (const auto& [var, value] : read_overrides(cf, e.key, m.path)) {
+      m.overrides.push_back(models::SpecOverride{var, value, m.line});
+    }
+  } catch (const CaseError&) {
+    throw;
+  } catch (const std::runtime_error& ex) {
+    cf.fail(e, ex.what());
+  }
+  for (const CaseEntry* same : cf.all("vehicle", e.key)) same->used = true;
+}
+
+// PARAMETER[_UNIT] = VALUE; false when no parameter has that name.
+bool override_parameter(const CaseFile& cf, const CaseEntry& e, models::ComposedVehicleSpec& spec) {
+  for (auto& p : spec.parameters) {
+    const auto factor = suffix_factor(e.key, p.name);
+    if (!factor) continue;
+    const auto x = parse_number(e.value);
+    if (!x) cf.fail(e, "\"" + e.value + "\" is not a finite number");
+    // In the parameter's own unit as given, with no round trip through SI.
+    const bool same_unit = e.key == p.name + "_" + p.unit;
+    p.initial = same_unit ? *x : *x * *factor / models::si_factor(p.unit);
+    p.set_by_case = true;
+    if ((p.has_min && p.initial < p.min) || (p.has_max && p.initial > p.max) ||
+        (!p.allowed.empty() &&
+         std::find(p.allowed.begin(), p.allowed.end(), p.initial) == p.allowed.end())) {
+      cf.fail(e, "outside what " + spec.file + " allows for parameter " + p.name);
+    }
+    return true;
+  }
+  return false;
+}
+
+[[noreturn]] void fail_unknown_vehicle_key(const CaseFile& cf, const CaseEntry& e,
+                                           const models::ComposedVehicleSpec& spec) {
+  std::string params;
+  std::vector<std::string> keys = {"name"};
+  for (const auto& m : spec.models) {
+    keys.push_back(m.name + "_model");
+    keys.push_back(m.name + "_override");
+  }
+  for (const auto& p : spec.parameters) {
+    params += ", " + p.name + "[_UNIT]";
+    keys.push_back(p.name);
+  }
+  std::string hint;
+  for (const auto& k : keys) {
+    if (edit_distance(k, e.key) <= 2) {
+      hint = "; did you mean " + k + "?";
+      break;
+    }
+  }
+  cf.fail(e, "not a key for " + spec.file + " (name, MODEL_model, MODEL_override" + params + ")" +
+                 hint);
+}
+
+}  // namespace
+
 void apply_case_overrides(const CaseFile& cf, models::ComposedVehicleSpec& spec) {
   // Model files first, so an override is checked against the model the case flies whatever
   // the order of its keys.
@@ -347,80 +456,12 @@ void apply_case_overrides(const CaseFile& cf, models::ComposedVehicleSpec& spec)
     e->used = true;
     if (e->key == "name") {
       spec.name = e->value;
-      continue;
-    }
-    const auto model_of = [&](std::string_view suffix) -> models::SpecModel* {
-      if (!e->key.ends_with(suffix)) return nullptr;
-      const std::string name = e->key.substr(0, e->key.size() - suffix.size());
-      for (auto& m : spec.models) {
-        if (m.name == name) return &m;
-      }
-      cf.fail(*e, spec.file + " has no [model " + name + "]");
-    };
-    if (e->key.ends_with("_model")) {
-      models::SpecModel* m = model_of("_model");
-      if (e->value == "none") {
-        spec.models.erase(spec.models.begin() + (m - spec.models.data()));
-      } else {
-        m->path = resolve_model_path(cf, e->value);
-        std::error_code ec;
-        if (!fs::is_regular_file(m->path, ec)) cf.fail(*e, m->path + ": cannot open the file");
-      }
-      continue;
-    }
-    if (e->key.ends_with("_override")) {
-      models::SpecModel* m = model_of("_override");
-      try {
-        for (const auto& [var, value] : read_overrides(cf, e->key, m->path)) {
-          m->overrides.push_back(models::SpecOverride{var, value, m->line});
-        }
-      } catch (const CaseError&) {
-        throw;
-      } catch (const std::runtime_error& ex) {
-        cf.fail(*e, ex.what());
-      }
-      // read_overrides reads every entry of the key at once.
-      for (const CaseEntry* same : cf.all("vehicle", e->key)) same->used = true;
-      continue;
-    }
-    bool found = false;
-    for (auto& p : spec.parameters) {
-      const auto factor = suffix_factor(e->key, p.name);
-      if (!factor) continue;
-      const auto x = parse_number(e->value);
-      if (!x) cf.fail(*e, "\"" + e->value + "\" is not a finite number");
-      // In the parameter's own unit as given, with no round trip through SI.
-      const bool same_unit = e->key == p.name + "_" + p.unit;
-      p.initial = same_unit ? *x : *x * *factor / models::si_factor(p.unit);
-      p.set_by_case = true;
-      if ((p.has_min && p.initial < p.min) || (p.has_max && p.initial > p.max) ||
-          (!p.allowed.empty() &&
-           std::find(p.allowed.begin(), p.allowed.end(), p.initial) == p.allowed.end())) {
-        cf.fail(*e, "outside what " + spec.file + " allows for parameter " + p.name);
-      }
-      found = true;
-      break;
-    }
-    if (!found) {
-      std::string params;
-      std::vector<std::string> keys = {"name"};
-      for (const auto& m : spec.models) {
-        keys.push_back(m.name + "_model");
-        keys.push_back(m.name + "_override");
-      }
-      for (const auto& p : spec.parameters) {
-        params += ", " + p.name + "[_UNIT]";
-        keys.push_back(p.name);
-      }
-      std::string hint;
-      for (const auto& k : keys) {
-        if (edit_distance(k, e->key) <= 2) {
-          hint = "; did you mean " + k + "?";
-          break;
-        }
-      }
-      cf.fail(*e, "not a key for " + spec.file + " (name, MODEL_model, MODEL_override" + params +
-                      ")" + hint);
+    } else if (e->key.ends_with("_model")) {
+      override_model_file(cf, *e, spec);
+    } else if (e->key.ends_with("_override")) {
+      override_model_values(cf, *e, spec);
+    } else if (!override_parameter(cf, *e, spec)) {
+      fail_unknown_vehicle_key(cf, *e, spec);
     }
   }
 }
