@@ -31,11 +31,6 @@ add_custom_target(mc_bench
 gnomon_add_bench(sensitivity_bench sensitivity_bench.cpp)
 target_link_libraries(sensitivity_bench PRIVATE gnomon_sensitivity)
 
-# The F-16 as a vehicle file against the compiled F-16, right-hand side and AD Jacobian (issue 16:
-# at most 1.3 times; README.md, "The F-16 as a vehicle file").
-gnomon_add_bench(f16_file_bench f16_file_bench.cpp)
-target_link_libraries(f16_file_bench PRIVATE gnomon_scenario)
-
 # The adjoint gradient by F16_aero's 744 table points of case 13.1 against the plain run
 # (docs/adjoint.md).
 gnomon_add_bench(adjoint_bench adjoint_bench.cpp)

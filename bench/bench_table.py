@@ -3,7 +3,7 @@
 
     /usr/bin/python3 bench/bench_table.py [--build DIR] [--filter REGEX] NAME
 
-NAME is gravity_bench, dml_bench, eom_bench, f16_file_bench, sensitivity_bench or adjoint_bench. Runs build/bench/NAME with JSON output and prints
+NAME is gravity_bench, dml_bench, eom_bench, sensitivity_bench or adjoint_bench. Runs build/bench/NAME with JSON output and prints
 each benchmark's CPU time per call, median of five repetitions, with what it measures. README.md
 and the docs quote its tables (`scripts/readme_outputs.py --kind timing --write FILE` measures
 them again).
@@ -27,9 +27,6 @@ WHAT = {
     "F16AeroAD": "F16_aero, one full evaluation with AD",
     "LargeLoadCompileCheck": "generated 1.57 MB aero database: load, compile and check",
     "LargeEvaluate": "generated 1.57 MB aero database (357 variables, 170 tables), one evaluation",
-    "Rhs/file_atmos_11": "right-hand side, vehicles/f16.vehicle, case 11",
-    "Rhs/file_atmos_13p1": "right-hand side, vehicles/f16.vehicle, SAS and autopilot (case 13.1)",
-    "JacobianAD/file_atmos_13p1": "Jacobian (AD), vehicles/f16.vehicle, case 13.1",
     "Rhs/sphere_atmos_06": "right-hand side, sphere (case 6)",
     "Rhs/cannonball_atmos_09": "right-hand side, cannonball (case 9)",
     "Rhs/brick_atmos_03": "right-hand side, brick (case 3)",
@@ -66,7 +63,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--build", default=str(ROOT / "build"))
     parser.add_argument("--filter", help="Google Benchmark's --benchmark_filter")
-    parser.add_argument("name", choices=["gravity_bench", "dml_bench", "eom_bench", "f16_file_bench", "sensitivity_bench", "adjoint_bench"])
+    parser.add_argument("name", choices=["gravity_bench", "dml_bench", "eom_bench", "sensitivity_bench", "adjoint_bench"])
     args = parser.parse_args()
     command = [str(Path(args.build) / "bench" / args.name), "--benchmark_format=json",
                "--benchmark_repetitions=5", "--benchmark_report_aggregates_only=true"]

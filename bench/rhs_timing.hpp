@@ -1,5 +1,5 @@
 #pragma once
-// The right-hand-side benchmark's loop, shared by eom_bench and f16_file_bench.
+// The right-hand-side benchmark's loop (eom_bench), apart from the cases it times.
 #include <benchmark/benchmark.h>
 
 #include <vector>
