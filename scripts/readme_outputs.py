@@ -20,7 +20,7 @@ timing quote cannot outlive the command, its options or the shape of what it pri
 assert the figures themselves, so the check sets GNOMON_TIMING_SHAPE_ONLY=1, with which
 bench/bench_table.py measures briefly instead of well.
 
-Usage: scripts/readme_outputs.py [--build DIR] [--kind output|timing] (--check | --write) FILE...
+Usage: scripts/readme_outputs.py [--build DIR] [--kind output|timing] [--only TEXT] (--check | --write) FILE...
 --check exits 1 and prints a diff when a quoted output differs from what the build prints.
 """
 import argparse
@@ -63,14 +63,14 @@ def run(command, build, shape_only=False):
     return shown + "\n" + (proc.stdout + proc.stderr).rstrip("\n")
 
 
-def process(path, build, write, kind):
+def process(path, build, write, kind, only=None):
     lines = Path(path).read_text().split("\n")
     out, changed, problems = [], False, []
     i = 0
     while i < len(lines):
         out.append(lines[i])
         m = MARKER.match(lines[i])
-        if not m or m.group(1) != kind:
+        if not m or m.group(1) != kind or (only and only not in m.group(2)):
             i += 1
             continue
         if i + 1 >= len(lines) or not lines[i + 1].startswith("```"):
@@ -105,11 +105,13 @@ def main():
     mode.add_argument("--check", action="store_true")
     mode.add_argument("--write", action="store_true")
     ap.add_argument("--kind", choices=["output", "timing"], default="output")
+    ap.add_argument("--only", metavar="TEXT",
+                    help="only the blocks whose command contains TEXT (e.g. adjoint_bench)")
     ap.add_argument("files", nargs="+")
     a = ap.parse_args()
     problems = []
     for f in a.files:
-        problems += process(f, a.build, a.write, a.kind)
+        problems += process(f, a.build, a.write, a.kind, a.only)
     for p in problems:
         print(p)
     if a.check and problems:
