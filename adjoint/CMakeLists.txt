@@ -3,6 +3,7 @@ add_library(gnomon_adjoint STATIC
   gradient.cpp
   problem.cpp
   reverse_products.cpp
+  trim.cpp
 )
 target_link_libraries(gnomon_adjoint PUBLIC gnomon_sensitivity)
 

@@ -22,6 +22,7 @@
 #include <stdexcept>
 
 #include "adjoint/reverse_products.hpp"
+#include "adjoint/trim.hpp"
 #include "models/eom/rigid_body.hpp"
 #include "simulator/run.hpp"
 #include "solvers/sundials_common.hpp"
@@ -598,13 +599,35 @@ GradientResult attempt(const GradientProblem& p, bool integrate_all, bool& misse
 
 }  // namespace
 
-GradientResult gradient(const GradientProblem& p) {
+namespace {
+
+// The gradient with the trim (if any) held.
+GradientResult held_trim_gradient(const GradientProblem& p) {
   bool missed = false;
   GradientResult r = attempt(p, false, missed);
   if (!missed) return r;
   const double first_s = r.wall_time_s;
   r = attempt(p, true, missed);
   r.wall_time_s += first_s;
+  return r;
+}
+
+}  // namespace
+
+GradientResult gradient(const GradientProblem& p) {
+  if (!p.retrim) return held_trim_gradient(p);
+  // The trim's unknowns ride along as case parameters; their gradient dJ/dz gives the trim's
+  // term (adjoint/trim.hpp).
+  const auto start = std::chrono::steady_clock::now();
+  const GradientProblem with_unknowns = with_trim_unknowns(p);
+  GradientResult r = held_trim_gradient(with_unknowns);
+  const std::size_t np = p.names.size();
+  const std::vector<double> dj_dz(r.gradient.begin() + static_cast<std::ptrdiff_t>(np),
+                                  r.gradient.end());
+  r.gradient.resize(np);
+  r.integrated -= std::min(r.integrated, kTrimUnknowns);
+  add_trim_term(p, dj_dz, r.gradient);
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
 

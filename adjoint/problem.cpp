@@ -141,12 +141,13 @@ GradientProblem make_problem(const std::string& case_path,
       refuse("--params", name + ": a point of an ungridded table; the adjoint takes gridded " +
                              "tables' points");
     }
-    if (trims && !hold_trim) {
+    if (trims && !hold_trim && !p.nominal.trim) {
       refuse("--params", name + ": " + p.nominal.id +
-                             " trims, and the adjoint does not differentiate the trim by "
-                             "DAVE-ML parameters; --hold-trim differentiates the run from its "
-                             "trimmed start instead (docs/adjoint.md)");
+                             " trims for steady flight, and the adjoint differentiates only the "
+                             "level trim by DAVE-ML parameters; --hold-trim differentiates the "
+                             "run from its trimmed start instead (docs/adjoint.md)");
     }
+    p.retrim = trims && !hold_trim;
     DmlParameter d;
     d.slot = t.slot;
     d.table_point = t.kind == runner::DmlTarget::Kind::table_point;

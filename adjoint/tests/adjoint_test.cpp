@@ -149,6 +149,69 @@ TEST(AdjointGradient, Case13p1TablePointsMatchForwardSensitivities) {
   }
 }
 
+// Case 13.1 re-trimmed: forward sensitivities re-trim their perturbed scenarios, the adjoint
+// adds the trim's term -(R_z^-T dJ/dz)^T R_p. The sample: points the trim point reads (where
+// the re-trimmed gradient differs from the held one: the trim's term), other points the run
+// reads, a point never read, F16_aero:cm and the CG (a static model's variable), with the
+// 0.5 ft step (no saturation), for the altitude at 20 s and the pitch rate at 12 s.
+TEST(AdjointGradient, Case13p1RetrimmedMatchesForwardSensitivities) {
+  const std::vector<runner::Override> set = {{"event.altitude_step.altitude_command_ft", "10013.5"},
+                                             {"trim.tolerance", "1e-12"}};
+  const std::string objective0 = "altitudeMsl_m@20";
+  const GradientProblem held = make_problem(case_path("atmos_13p1"), set, objective0,
+                                            {"F16_aero:*"}, runner::UnitSystem::si, true);
+  const GradientProblem retrim = make_problem(case_path("atmos_13p1"), set, objective0,
+                                              {"F16_aero:*"}, runner::UnitSystem::si, false);
+  ASSERT_FALSE(held.retrim);
+  ASSERT_TRUE(retrim.retrim);
+  const GradientResult g_held = gradient(held);
+  const GradientResult g_retrim = gradient(retrim);
+  ASSERT_EQ(g_retrim.gradient.size(), retrim.names.size());
+  std::vector<std::size_t> at_trim, read, unread;
+  for (std::size_t j = 0; j < g_held.gradient.size(); ++j) {
+    if (g_retrim.gradient[j] != g_held.gradient[j]) {
+      at_trim.push_back(j);
+    } else {
+      (g_held.gradient[j] != 0.0 ? read : unread).push_back(j);
+    }
+  }
+  // The trim reads a few points of each of the 18 tables' lookups at the trim point.
+  ASSERT_GE(at_trim.size(), 18u);
+  ASSERT_GE(read.size(), 4u);
+  ASSERT_GE(unread.size(), 1u);
+  std::mt19937 rng(13);
+  std::shuffle(at_trim.begin(), at_trim.end(), rng);
+  std::shuffle(read.begin(), read.end(), rng);
+  std::shuffle(unread.begin(), unread.end(), rng);
+  std::vector<std::string> names = {"F16_aero:cm", "F16_inertia:vrsPositionOfCM"};
+  for (std::size_t k = 0; k < 6; ++k) names.push_back(retrim.names[at_trim[k]]);
+  for (std::size_t k = 0; k < 3; ++k) names.push_back(retrim.names[read[k]]);
+  names.push_back(retrim.names[unread[0]]);
+  const sensitivity::Problem forward =
+      sensitivity::make_problem(case_path("atmos_13p1"), set, names);
+  for (const std::string objective :
+       {objective0, std::string("bodyAngularRateWrtEi_rad_s_Pitch@12")}) {
+    SCOPED_TRACE(objective);
+    const GradientProblem p =
+        make_problem(case_path("atmos_13p1"), set, objective, names, runner::UnitSystem::si, false);
+    const GradientResult g = gradient(p);
+    const std::vector<double> f = forward_at(forward, p.objective.column, p.objective.time_s);
+    expect_close(names, g.gradient, f, 1e-6, 1e-9);
+    if (objective != objective0) continue;
+    // The sample's components are the full gradient's, and the trim's term is no rounding:
+    // at the trim point's points it moves the gradient by more than the tolerance above.
+    for (std::size_t k = 2; k < names.size(); ++k) {
+      const auto j = static_cast<std::size_t>(
+          std::find(retrim.names.begin(), retrim.names.end(), names[k]) - retrim.names.begin());
+      EXPECT_NEAR(g.gradient[k], g_retrim.gradient[j], 1e-6 * std::abs(f[k]) + 1e-12) << names[k];
+      if (k < 8) {
+        EXPECT_GT(std::abs(g_retrim.gradient[j] - g_held.gradient[j]), 1e-4 * std::abs(f[k]))
+            << names[k];
+      }
+    }
+  }
+}
+
 // Case parameters of case 13.1 through their perturbed scenarios: the initial altitude (which
 // re-trims), the step's command and its time (whose derivative moves the command event: the
 // jump term lambda^T (f- - f+) dtau/dp).
@@ -225,13 +288,13 @@ TEST(AdjointProblem, RefusesBadInput) {
   refused("altitudeMsl_ft@1", {"cannonball_aero:nope"}, "no variable 'nope'");
   refused("altitudeMsl_ft@1", {"nope_aero:*"}, "no DAVE-ML model 'nope_aero'");
   refused("altitudeMsl_ft@1", {"initial.altitude_ft", "initial.altitude_ft"}, "given twice");
-  try {
-    make_problem(case_path("atmos_13p1"), {}, "altitudeMsl_ft@1", {"F16_aero:cm"},
-                 runner::UnitSystem::nasa, false);
-    ADD_FAILURE() << "a trimmed case's DAVE-ML parameter without --hold-trim";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("--hold-trim"), std::string::npos) << e.what();
-  }
+  // The level trim (case 13.1) re-trims; a steady-flight trim (the Navion's turn) does not.
+  EXPECT_TRUE(make_problem(case_path("atmos_13p1"), {}, "altitudeMsl_ft@1", {"F16_aero:cm"},
+                           runner::UnitSystem::nasa, false)
+                  .retrim);
+  EXPECT_FALSE(make_problem(case_path("atmos_13p1"), {}, "altitudeMsl_ft@1", {"F16_aero:cm"},
+                            runner::UnitSystem::nasa, true)
+                   .retrim);
 }
 
 }  // namespace

@@ -245,6 +245,24 @@ TrimEvaluation evaluate_level_trim(const eom::Environment& env, const models::Ve
   return evaluate_level(env, vehicle, d, parameters, ic, x, perturbations, signal_values);
 }
 
+std::vector<double> level_trim_parameters(const eom::Environment& env,
+                                          const models::Vehicle& vehicle,
+                                          std::span<const double> parameters,
+                                          const eom::InitialCondition& ic, const Eigen::Vector3d& x,
+                                          const models::Perturbations& perturbations) {
+  const models::TrimDeclaration d = vehicle.trim_declaration();
+  if (!d.level || d.controls.size() != 2) {
+    throw TrimError("trim: vehicle " + vehicle.name() + " declares no level trim");
+  }
+  std::vector<double> signal_values;
+  evaluate_level(env, vehicle, d, parameters, ic, x, perturbations, signal_values);
+  std::vector<double> out(parameters.begin(), parameters.end());
+  out[d.controls[0].slot] = x[1];
+  out[d.controls[1].slot] = x[2];
+  for (std::size_t i = 0; i < d.results.size(); ++i) out[d.results[i].slot] = signal_values[i];
+  return out;
+}
+
 LevelFlightTrim trim_level_flight(const eom::Environment& env, const models::Vehicle& vehicle,
                                   std::span<const double> parameters,
                                   const eom::InitialCondition& ic, const TrimOptions& o,

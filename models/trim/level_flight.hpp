@@ -79,4 +79,13 @@ TrimEvaluation evaluate_level_trim(const eom::Environment& env, const models::Ve
                                    const eom::InitialCondition& ic, const Eigen::Vector3d& x,
                                    const models::Perturbations& perturbations = {});
 
+// The run parameters the level trim leaves when its unknowns are x = (pitch, the two controls):
+// `parameters` with the controls at x and the [trim] result parameters read at x's state (the
+// adjoint differentiates the run by x through them, docs/adjoint.md "Trimmed cases").
+std::vector<double> level_trim_parameters(const eom::Environment& env,
+                                          const models::Vehicle& vehicle,
+                                          std::span<const double> parameters,
+                                          const eom::InitialCondition& ic, const Eigen::Vector3d& x,
+                                          const models::Perturbations& perturbations = {});
+
 }  // namespace gnomon::trim

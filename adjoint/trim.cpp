@@ -1,0 +1,114 @@
+#include "adjoint/trim.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "models/trim/level_flight.hpp"
+
+namespace gnomon::adjoint {
+
+namespace {
+
+const simulator::TrimResult& trim_of(const GradientProblem& p) {
+  if (!p.nominal.trim) {
+    throw std::logic_error("adjoint: the trim's term for " + p.nominal.id +
+                           ", which does not trim");
+  }
+  return *p.nominal.trim;
+}
+
+Eigen::Vector3d unknowns(const GradientProblem& p) {
+  const simulator::TrimResult& t = trim_of(p);
+  return {t.pitch_rad, t.controls.at(0), t.controls.at(1)};
+}
+
+// The nominal's perturbations with `offset` added to DAVE-ML parameter d.
+models::Perturbations offset_by(const simulator::Scenario& sc, const DmlParameter& d,
+                                double offset) {
+  const auto refs = sc.vehicle->dml_models();
+  models::Perturbations out = sc.dml_perturbations;
+  out.resize(refs.size());
+  const dml::Model& m = *refs[d.slot].model;
+  auto p = out[d.slot] ? std::make_shared<dml::Perturbation>(*out[d.slot])
+                       : std::make_shared<dml::Perturbation>(m);
+  if (d.table_point) {
+    p->add_to_table_point(d.index, d.flat, offset);
+  } else {
+    p->add_to_variable(d.index, offset, *refs[d.slot].start);
+  }
+  out[d.slot] = std::move(p);
+  return out;
+}
+
+}  // namespace
+
+GradientProblem with_trim_unknowns(const GradientProblem& problem) {
+  GradientProblem ext = problem;
+  const simulator::Scenario& sc = problem.nominal;
+  const simulator::TrimResult& t = trim_of(problem);
+  const Eigen::Vector3d z = unknowns(problem);
+  sensitivity::Problem& cp = ext.case_params;
+  if (cp.parameters.empty()) cp.nominal = sc;
+  const std::string names[kTrimUnknowns] = {"trim:pitch", "trim:" + t.control_names.at(0),
+                                            "trim:" + t.control_names.at(1)};
+  // The scenario the trim would have built had it stopped at x: the pitch, the controls and
+  // the [trim] result parameters read at x's state.
+  const auto at = [&](const Eigen::Vector3d& x) {
+    simulator::Scenario s = sc;
+    s.initial.euler_rad[1] = x[0];
+    s.vehicle_parameters = trim::level_trim_parameters(
+        sc.environment, *sc.vehicle, sc.vehicle_parameters, sc.initial, x, sc.dml_perturbations);
+    return s;
+  };
+  for (std::size_t i = 0; i < kTrimUnknowns; ++i) {
+    const auto k = static_cast<Eigen::Index>(i);
+    sensitivity::Parameter par;
+    par.name = names[i];
+    par.nominal = z[k];
+    par.step = sensitivity::kRelativeStep * std::max(std::abs(z[k]), 1.0);
+    // The unknowns reach the right-hand side through the run parameters only (the controls,
+    // the result parameters), which the adjoint's products difference.
+    par.initial_only = true;
+    Eigen::Vector3d plus = z, minus = z;
+    plus[k] += par.step;
+    minus[k] -= par.step;
+    ext.names.push_back(par.name);
+    ext.is_dml.push_back(false);
+    ext.where.push_back(cp.parameters.size());
+    cp.parameters.push_back(par);
+    cp.perturbed.push_back({at(plus), at(minus)});
+  }
+  return ext;
+}
+
+void add_trim_term(const GradientProblem& problem, std::span<const double> dj_dz,
+                   std::span<double> grad) {
+  if (dj_dz.size() != kTrimUnknowns) throw std::logic_error("adjoint: dJ/dz of 3 unknowns");
+  const simulator::Scenario& sc = problem.nominal;
+  const Eigen::Vector3d z = unknowns(problem);
+  const trim::TrimEvaluation e = trim::evaluate_level_trim(
+      sc.environment, *sc.vehicle, sc.vehicle_parameters, sc.initial, z, sc.dml_perturbations);
+  const Eigen::FullPivLU<Eigen::Matrix3d> lu(e.jacobian.transpose());
+  if (!lu.isInvertible()) {
+    throw std::runtime_error(sc.id + ": the trim's Jacobian is singular at its solution");
+  }
+  const Eigen::Vector3d v = lu.solve(Eigen::Vector3d(dj_dz[0], dj_dz[1], dj_dz[2]));
+  const double h = sensitivity::kRelativeStep;
+  for (std::size_t j = 0; j < problem.names.size() && j < grad.size(); ++j) {
+    if (!problem.is_dml[j]) continue;
+    const DmlParameter& d = problem.dml[problem.where[j]];
+    const auto residual = [&](double offset) {
+      return trim::evaluate_level_trim(sc.environment, *sc.vehicle, sc.vehicle_parameters,
+                                       sc.initial, z, offset_by(sc, d, offset))
+          .residual;
+    };
+    const Eigen::Vector3d r_p = (residual(h) - residual(-h)) / (2.0 * h);
+    grad[j] -= v.dot(r_p);
+  }
+}
+
+}  // namespace gnomon::adjoint
