@@ -11,8 +11,8 @@ expect_fail 2 '^gnomon gradient: --params .*frob' -- \
   gradient atmos_09 --objective altitudeMsl_ft@1 --params initial.frob_ft
 expect_fail 2 '^gnomon gradient: --params cannonball_aero:nope: .*no variable .nope.' -- \
   gradient atmos_09 --objective altitudeMsl_ft@1 --params cannonball_aero:nope
-expect_fail 2 '^gnomon gradient: --params F16_aero:cm: atmos_13p1 trims.*--hold-trim' -- \
-  gradient atmos_13p1 --objective altitudeMsl_ft@1 --params F16_aero:cm
+expect_fail 2 '^gnomon gradient: --params navion_aero:sref: navion_turn trims for steady flight, and the adjoint differentiates only the level trim.*--hold-trim' -- \
+  gradient navion_turn --objective altitudeMsl_m@1 --params navion_aero:sref
 expect_fail 2 '^gnomon gradient: --objective: give COLUMN@TIME$' -- \
   gradient atmos_09 --params initial.altitude_ft
 expect_fail 2 '^gnomon gradient: --solver radau5: the adjoint is CVODES' -- \
@@ -29,6 +29,19 @@ if "$GNOMON" gradient atmos_09 --objective altitudeMsl_ft@12 \
   echo "ok: gradient of case 9"
 else
   echo "FAIL: gradient of case 9: $(cat out/summary.txt out/g.csv 2>&1)"; fails=$((fails + 1))
+fi
+# Case 13.1 re-trims by a DAVE-ML parameter without --hold-trim, and holds the trim with it:
+# CZ0's point at the trim lowers the held altitude at 20 s by tens of metres (less lift, no
+# re-trim), while the re-trimmed aircraft flies nearly the same path.
+if "$GNOMON" gradient atmos_13p1 --objective altitudeMsl_m@20 --units si \
+     --params 'F16_aero:CZ0_table_def[3]' -o out/r.csv > /dev/null &&
+   "$GNOMON" gradient atmos_13p1 --objective altitudeMsl_m@20 --units si --hold-trim \
+     --params 'F16_aero:CZ0_table_def[3]' -o out/h.csv > /dev/null &&
+   awk -F, 'NR == 2 {r = $2} END {exit !(r * r < 100)}' out/r.csv &&
+   awk -F, 'NR == 2 {h = $2} END {exit !(h < -10)}' out/h.csv; then
+  echo "ok: gradient of case 13.1, re-trimmed and held"
+else
+  echo "FAIL: gradient of case 13.1: $(cat out/r.csv out/h.csv 2>&1)"; fails=$((fails + 1))
 fi
 rm -rf out
 finish

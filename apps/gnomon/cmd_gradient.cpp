@@ -86,7 +86,9 @@ int cmd_gradient(const std::vector<std::string>& args) {
       "params", po::value<std::vector<std::string>>(), "comma-separated parameters (repeatable)")(
       "output,o", po::value<std::string>(), "CSV to write (default out/CASE_gradient.csv)")(
       "units", po::value<std::string>()->default_value("nasa"), "nasa or si (column names)")(
-      "hold-trim", "a trimmed case: differentiate by DAVE-ML parameters from the trimmed start");
+      "hold-trim",
+      "a trimmed case: DAVE-ML parameters hold the trimmed state and controls (default: the "
+      "trim re-solves, as in gnomon sensitivity)");
   add_solver_options(desc);
   po::variables_map vm;
   try {

@@ -44,8 +44,9 @@ void register_gradient(py::module_& m) {
         "The gradient of one output column at one time ('altitudeMsl_ft@20') by every parameter\n"
         "('F16_aero:*' for every table point), by the CVODES adjoint, as `gnomon gradient`\n"
         "computes it: 'value' (the objective), 'params' (MODEL:* expanded) and 'gradient' (one\n"
-        "derivative per param, the column's unit per the parameter's). Bad input raises\n"
-        "ValueError with the CLI's message.");
+        "derivative per param, the column's unit per the parameter's). A trimmed case re-trims\n"
+        "by DAVE-ML parameters unless hold_trim=True (the trimmed state and controls held).\n"
+        "Bad input raises ValueError with the CLI's message.");
 }
 
 }  // namespace gnomon::python
