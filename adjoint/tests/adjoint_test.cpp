@@ -247,9 +247,9 @@ TEST(AdjointGradient, Case13p1CaseParametersMatchForwardSensitivities) {
   const std::vector<runner::Override> set = {{"event.altitude_step.altitude_command_ft", "10013.5"},
                                              {"trim.tolerance", "1e-12"}};
   // The F-16's CG was a case key here (vehicle.cg_percent_mac) until issue 16 removed the
-  // compiled F-16; it is now the DAVE-ML parameter F16_inertia:vrsPositionOfCM, which the
-  // adjoint refuses for a trimmed case (it does not differentiate the trim by DAVE-ML
-  // parameters), so the initial north velocity (which re-trims) takes its place.
+  // compiled F-16; it is now the DAVE-ML parameter F16_inertia:vrsPositionOfCM, checked with the
+  // re-trimmed DAVE-ML parameters above, so the initial north velocity (which re-trims) takes
+  // its place.
   const std::vector<std::string> names = {
       "initial.altitude_ft", "event.altitude_step.altitude_command_ft",
       "event.altitude_step.time_s", "initial.velocity_ned_ft_s[0]"};

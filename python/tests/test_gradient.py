@@ -21,3 +21,14 @@ def test_gradient_matches_forward_sensitivities():
 def test_gradient_refuses_bad_input_with_the_cli_message():
     with pytest.raises(ValueError, match="no column 'frob_ft'"):
         gnomon.gradient(gnomon.load_case("atmos_09"), "frob_ft@1", ["initial.altitude_ft"])
+
+
+def test_gradient_of_a_trimmed_case_retrims_unless_hold_trim():
+    # CZ0's point read at the trim: with the trim held the lift deficit drops the F-16 by tens
+    # of metres in 20 s; re-trimmed, the autopilot flies nearly the same path (docs/adjoint.md).
+    case = gnomon.load_case("atmos_13p1")
+    point = ["F16_aero:CZ0_table_def[3]"]
+    held = gnomon.gradient(case, "altitudeMsl_m@20", point, hold_trim=True, units="si")
+    retrim = gnomon.gradient(case, "altitudeMsl_m@20", point, units="si")
+    assert held["gradient"][0] < -10.0
+    assert abs(retrim["gradient"][0]) < 0.1 * abs(held["gradient"][0])
