@@ -45,6 +45,8 @@ inline std::vector<std::vector<double>> rows_of(const simulator::Scenario& sc) {
 struct FdParam {
   std::string name;
   double step;  // of the whole-run differences, in the parameter's unit
+  // The central differences' order: 4 (Richardson over h and 2h) or 6 (over h, 2h and 3h).
+  int order = 4;
 };
 
 struct FdCheck {
@@ -58,8 +60,6 @@ struct FdCheck {
   double first_row_step_ratio = 1.0;
   // > 0: the difference runs integrate with fixed_step at this step; 0: adaptively at rtol.
   double reference_step_s = 0.0;
-  // The central differences' order: 4 (Richardson over h and 2h) or 6 (over h, 2h and 3h).
-  int order = 4;
 };
 
 // How the difference runs of a check are integrated.
@@ -306,7 +306,7 @@ inline void expect_parameter_matches(const FdCheck& check, const SensitivityRuns
                         &runs.plus3, &runs.minus3}) {
     ASSERT_EQ(r->size(), s.rows.size()) << p.name;
   }
-  const Differences fd{runs, p.step, check.first_row_step_ratio, check.order};
+  const Differences fd{runs, p.step, check.first_row_step_ratio, p.order};
   double worst_ratio = 0.0;
   std::size_t worst_column = 0;
   for (std::size_t c = 0; c < s.columns(); ++c) {
