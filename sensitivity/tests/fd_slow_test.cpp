@@ -113,7 +113,7 @@ TEST(SensitivityFdSlow, Case09) {
 
 // Case 13.1 as bundled saturates the elevator (-25 deg) and the throttle (0 and 100 %) for a few
 // tenths of a second after its 100 ft step, which the sensitivities miss (docs/sensitivity.md,
-// "What is not differentiated"); with a 5 ft step nothing saturates. The trim converges to
+// "What is not differentiated"); with a 0.5 ft step nothing saturates. The trim converges to
 // 1e-12 instead of 1e-10: the initial state and the trim feed-forwards reach the sensitivities
 // through differences of trims. The sensitivity run at rtol 1e-13. The difference runs take
 // fixed steps of 1e-3 s (fd_check.hpp, fixed_step): with CVODE's adaptive steps the command
