@@ -13,8 +13,9 @@
 
 namespace gnomon::sensitivity::testing {
 
-// Every run of a check integrates at this tolerance, so that the finite differences' own error
-// (tolerance / step) stays far below the 1e-6 they check.
+// The sensitivity run of a check integrates at this tolerance, and so do adaptive difference
+// runs, so that the finite differences' own error (tolerance / step) stays far below the 1e-6
+// they check.
 inline simulator::Scenario tight(simulator::Scenario sc, double rtol) {
   sc.solver.rtol = rtol;
   sc.solver.atol = rtol;
