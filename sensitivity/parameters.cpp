@@ -4,9 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <Eigen/Dense>
-
-#include "models/trim/level_flight.hpp"
 #include "montecarlo/case_batch.hpp"
 #include "montecarlo/dispersion.hpp"
 #include "scenario/case_file.hpp"
@@ -62,50 +59,6 @@ montecarlo::DispersionSpec resolve_one(const std::string& case_path,
   }
 }
 
-bool has_level_trim(const simulator::Scenario& sc) {
-  const models::TrimDeclaration d = sc.vehicle->trim_declaration();
-  return sc.trim && d.level && d.controls.size() == 2;
-}
-
-Eigen::Vector3d trim_unknowns(const simulator::Scenario& sc) {
-  return {sc.trim->pitch_rad, sc.trim->controls.at(0), sc.trim->controls.at(1)};
-}
-
-trim::TrimEvaluation evaluate_trim_at(const simulator::Scenario& sc, const Eigen::Vector3d& z) {
-  return trim::evaluate_level_trim(sc.environment, *sc.vehicle, sc.vehicle_parameters, sc.initial,
-                                   z, sc.dml_perturbations);
-}
-
-// Puts a re-trimmed scenario's trim at z: the pitch, the controls and the [trim] result
-// parameters the trim would have left had it stopped there.
-void set_trim(simulator::Scenario& sc, const Eigen::Vector3d& z) {
-  sc.vehicle_parameters = trim::level_trim_parameters(
-      sc.environment, *sc.vehicle, sc.vehicle_parameters, sc.initial, z, sc.dml_perturbations);
-  sc.initial.euler_rad[1] = z[0];
-  sc.trim->pitch_rad = z[0];
-  sc.trim->controls.at(0) = z[1];
-  sc.trim->controls.at(1) = z[2];
-}
-
-// The perturbed scenarios' level trims on the trim's tangent instead of Newton's solutions:
-// z(p +- h) = z0 +- h dz/dp with dz/dp = -R_z^-1 R_p (the implicit function theorem), R_p the
-// central difference of the residual at z0 between the two scenarios. A Newton solution differs
-// from the exact one by up to its tolerance divided by R_z's smallest singular value, and that
-// noise divided by h was 4e-5 of case 13.1's pitching moment by the CG at t = 0; the residual
-// at a fixed z has no such noise (docs/sensitivity.md).
-void trim_on_tangent(const simulator::Scenario& nominal, double step, PerturbedScenarios& ps) {
-  if (!has_level_trim(nominal) || !has_level_trim(ps.plus) || !has_level_trim(ps.minus)) return;
-  const Eigen::Vector3d z0 = trim_unknowns(nominal);
-  const Eigen::FullPivLU<Eigen::Matrix3d> lu(evaluate_trim_at(nominal, z0).jacobian);
-  if (!lu.isInvertible()) return;
-  const Eigen::Vector3d r_p =
-      (evaluate_trim_at(ps.plus, z0).residual - evaluate_trim_at(ps.minus, z0).residual) /
-      (2.0 * step);
-  const Eigen::Vector3d dz = -lu.solve(r_p);
-  set_trim(ps.plus, z0 + step * dz);
-  set_trim(ps.minus, z0 - step * dz);
-}
-
 }  // namespace
 
 Problem make_problem(const std::string& case_path, const std::vector<runner::Override>& base,
@@ -135,7 +88,6 @@ Problem make_problem(const std::string& case_path, const std::vector<runner::Ove
       }
     };
     PerturbedScenarios ps{build(par.nominal + par.step), build(par.nominal - par.step)};
-    trim_on_tangent(p.nominal, par.step, ps);
     if (ps.plus.time_events.size() != p.nominal.time_events.size() ||
         ps.minus.time_events.size() != p.nominal.time_events.size()) {
       refuse(name, "changes which events the case has");
