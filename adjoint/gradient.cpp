@@ -68,7 +68,7 @@ struct User {
   std::vector<double> jac_y;
   void jacobian_at(double t, std::span<const double> y) {
     if (t == jac_t && std::equal(y.begin(), y.end(), jac_y.begin(), jac_y.end())) return;
-    products->jacobian(t, y, jac);
+    products->backward_jacobian(t, y, jac);
     jac_t = t;
     jac_y.assign(y.begin(), y.end());
   }

@@ -1,6 +1,7 @@
 #include "adjoint/reverse_products.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 
@@ -100,6 +101,7 @@ ReverseProducts::ReverseProducts(const GradientProblem& problem)
 
 void ReverseProducts::begin_noting() {
   if (!noting_reads_) return;
+  chain_valid_ = false;
   tap_.clear();
   tap_.recording = true;
   tap_.window_size = 0;
@@ -130,6 +132,119 @@ void ReverseProducts::jacobian(double t, std::span<const double> y, Eigen::Matri
   end_noting();
 }
 
+void ReverseProducts::backward_jacobian(double t, std::span<const double> y, Eigen::MatrixXd& jac) {
+  if (chain_state_ == 0) chain_state_ = chain_agrees(t, y, jac) ? 1 : -1;
+  if (chain_state_ > 0 && chain_pass(t, y, jac)) return;
+  chain_state_ = -1;
+  chain_valid_ = false;
+  eom::jacobian(sc_.environment, *sc_.vehicle, run_, t, y, jac, jac_scratch_);
+}
+
+bool ReverseProducts::chain_pass(double t, std::span<const double> y, Eigen::MatrixXd& jac) {
+  chain_valid_ = false;
+  const auto n = static_cast<Eigen::Index>(n_);
+  if (problem_.dml.empty() || n >= chain_width_) return false;
+  tap_.clear();
+  tap_.recording = true;
+  tap_.chain = true;
+  tap_.output_direction = static_cast<std::uint32_t>(n_);
+  for (std::size_t k = 0; k < n_; ++k) {
+    ya_[k].value() = y[k];
+    ya_[k].derivatives() = Derivatives::Unit(chain_width_, static_cast<Eigen::Index>(k));
+  }
+  eom::derivatives<AD>(sc_.environment, *sc_.vehicle, run_, t, ya_, yd_, snap_ad_);
+  tap_.recording = false;
+  tap_.chain = false;
+  const auto outputs = static_cast<Eigen::Index>(tap_.output_direction) - n;
+  jac.resize(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto& d = yd_[static_cast<std::size_t>(i)].derivatives();
+    for (Eigen::Index c = 0; c < n; ++c) jac(i, c) = c < d.size() ? d[c] : 0.0;
+  }
+  if (tap_.overflow || n + outputs > chain_width_) return false;
+  outputs_ = static_cast<std::size_t>(outputs);
+  fo_.resize(n_ * outputs_);
+  go_.resize(outputs_);
+  for (std::size_t i = 0; i < n_; ++i) {
+    const auto& d = yd_[i].derivatives();
+    for (std::size_t j = 0; j < outputs_; ++j) {
+      const auto at = n + static_cast<Eigen::Index>(j);
+      fo_[i * outputs_ + j] = at < d.size() ? d[at] : 0.0;
+    }
+  }
+  // The next passes carry just the state's and the outputs' directions (an evaluation taps the
+  // same models every time).
+  chain_width_ = n + std::max<Eigen::Index>(outputs, 1);
+  chain_t_ = t;
+  chain_y_.assign(y.begin(), y.end());
+  chain_valid_ = true;
+  return true;
+}
+
+bool ReverseProducts::chain_agrees(double t, std::span<const double> y, Eigen::MatrixXd& jac) {
+  if (problem_.dml.empty()) return false;
+  tap_pass(t, y, 0, false);
+  const std::size_t seeds = tap_.seeds.size();
+  if (seeds == 0 || seeds > static_cast<std::size_t>(tap_.window_size)) return false;
+  std::vector<double> direct(n_ * seeds, 0.0);
+  for (std::size_t i = 0; i < n_; ++i) {
+    const auto& d = yd_[i].derivatives();
+    for (std::size_t k = 0; k < seeds; ++k) {
+      const auto at = static_cast<Eigen::Index>(k);
+      direct[i * seeds + k] = at < d.size() ? d[at] : 0.0;
+    }
+  }
+  const std::vector<dml::AdjointTap::Seed> direct_seeds = tap_.seeds;
+  if (!chain_pass(t, y, jac) || tap_.seeds.size() != seeds) return false;
+  for (std::size_t k = 0; k < seeds; ++k) {
+    if (tap_.seeds[k].owner != direct_seeds[k].owner || tap_.seeds[k].var != direct_seeds[k].var) {
+      return false;
+    }
+  }
+  // d(f_i)/d(seed) by the chain, against the direct pass, row by row (the rows' scales differ).
+  std::vector<double> chained(n_ * seeds, 0.0);
+  const std::size_t n = n_;
+  for (const dml::AdjointTap::Block& b : tap_.blocks) {
+    for (std::uint32_t o = 0; o < b.output_count; ++o) {
+      const std::size_t j = b.direction - n + o;
+      for (std::uint32_t s = 0; s < b.seed_count; ++s) {
+        const double row = tap_.rows[b.row_begin + o * b.seed_count + s];
+        for (std::size_t i = 0; i < n; ++i) {
+          chained[i * seeds + b.seed_begin + s] += fo_[i * outputs_ + j] * row;
+        }
+      }
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    double scale = 0.0;
+    for (std::size_t k = 0; k < seeds; ++k)
+      scale = std::max(scale, std::abs(direct[i * seeds + k]));
+    for (std::size_t k = 0; k < seeds; ++k) {
+      if (std::abs(chained[i * seeds + k] - direct[i * seeds + k]) > 1e-10 * scale) return false;
+    }
+  }
+  return true;
+}
+
+void ReverseProducts::chain_products(std::span<const double> lambda, double scale,
+                                     std::span<double> out) {
+  for (std::size_t j = 0; j < outputs_; ++j) {
+    double g = 0.0;
+    for (std::size_t i = 0; i < n_; ++i) g += lambda[i] * fo_[i * outputs_ + j];
+    go_[j] = g;
+  }
+  for (const dml::AdjointTap::Block& b : tap_.blocks) {
+    const double* g_out = go_.data() + (b.direction - n_);
+    for (std::uint32_t s = 0; s < b.seed_count; ++s) {
+      double g = 0.0;
+      for (std::uint32_t o = 0; o < b.output_count; ++o) {
+        g += g_out[o] * tap_.rows[b.row_begin + o * b.seed_count + s];
+      }
+      scatter(b.seed_begin + s, scale * g, out);
+    }
+  }
+}
+
 std::vector<std::size_t> ReverseProducts::integrated_params() const {
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < problem_.names.size(); ++i) {
@@ -140,6 +255,7 @@ std::vector<std::size_t> ReverseProducts::integrated_params() const {
 }
 
 void ReverseProducts::tap_pass(double t, std::span<const double> y, std::uint32_t w0, bool column) {
+  chain_valid_ = false;
   tap_.clear();
   tap_.recording = true;
   tap_.first_direction = 0;
@@ -180,7 +296,9 @@ void ReverseProducts::follow(const CaseParam& c, Side& side, double sign, std::s
 void ReverseProducts::add_lambda_fp(double t, std::span<const double> y,
                                     std::span<const double> lambda, double scale,
                                     std::span<double> out) {
-  if (!problem_.dml.empty()) {
+  if (chain_valid_ && t == chain_t_ && std::equal(y.begin(), y.end(), chain_y_.begin())) {
+    chain_products(lambda, scale, out);
+  } else if (!problem_.dml.empty()) {
     std::uint32_t w0 = 0;
     do {
       tap_pass(t, y, w0, false);

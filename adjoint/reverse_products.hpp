@@ -17,6 +17,7 @@
 #include "adjoint/problem.hpp"
 #include "core/scalar.hpp"
 #include "models/eom/rigid_body.hpp"
+#include "models/eom/system.hpp"
 #include "models/vehicles/vehicle.hpp"
 
 namespace gnomon::adjoint {
@@ -41,6 +42,12 @@ class ReverseProducts {
   // Parameters whose integral may be nonzero: the points noted, every other parameter.
   std::vector<std::size_t> integrated_params() const;
   void jacobian(double t, std::span<const double> y, Eigen::MatrixXd& jac);
+  // The backward pass's Jacobian: with DAVE-ML parameters, the same AD pass also gives
+  // lambda-free d(f)/d(seed) for add_lambda_fp at the same (t, y), by the tap's chain mode
+  // (dml::AdjointTap): 17 state directions plus one per tapped model output, the seeds' own
+  // directions inside the model only. Checked once against a separate tap pass; where it does
+  // not fit in one AD value or disagrees, the two separate passes.
+  void backward_jacobian(double t, std::span<const double> y, Eigen::MatrixXd& jac);
   // out[j] += scale * lambda^T df/dp_j at (t, y) for every parameter j.
   void add_lambda_fp(double t, std::span<const double> y, std::span<const double> lambda,
                      double scale, std::span<double> out);
@@ -100,6 +107,11 @@ class ReverseProducts {
   // One AD pass through f (and, with `column`, the objective column) with the tap's window
   // [w0, w0 + width): the state carries width zero directions.
   void tap_pass(double t, std::span<const double> y, std::uint32_t w0, bool column);
+  // The chained pass: jac, and d(f)/d(output) into fo_; false when it did not fit.
+  bool chain_pass(double t, std::span<const double> y, Eigen::MatrixXd& jac);
+  // Whether the chain agrees with a separate tap pass at (t, y) (one call, the first).
+  bool chain_agrees(double t, std::span<const double> y, Eigen::MatrixXd& jac);
+  void chain_products(std::span<const double> lambda, double scale, std::span<double> out);
   // g = d(result)/d(seed k) scattered onto the parameters it stands for.
   void scatter(std::size_t seed, double g, std::span<double> out) const;
   void follow(const CaseParam& c, Side& side, double sign, std::size_t j) const;
@@ -120,6 +132,16 @@ class ReverseProducts {
   std::vector<CaseParam> case_;
   std::deque<simulator::Scenario> offset_scenarios_;  // of the differenced DAVE-ML parameters
   std::vector<std::vector<double>> dparam_;           // by case parameter
+
+  // The chained pass: 0 untried, 1 in use, -1 off; its width; the (t, y) its products are for.
+  int chain_state_ = 0;
+  Eigen::Index chain_width_ = kMaxDerivatives;
+  bool chain_valid_ = false;
+  double chain_t_ = 0.0;
+  std::vector<double> chain_y_;
+  std::size_t outputs_ = 0;
+  std::vector<double> fo_, go_;  // d(f_i)/d(output j) at [i * outputs_ + j]; lambda^T of it
+  eom::JacobianScratch jac_scratch_;
 
   std::vector<AD> ya_, yd_, cols_;
   eom::Snapshot<AD> snap_ad_;

@@ -624,7 +624,73 @@ void perturb_inputs(const Model::Impl& m, std::vector<T>& values, const Perturbe
 }
 
 template <class T, bool kPerturbed>
+void evaluate_impl(const Model::Impl& m, std::vector<T>& values, const Perturbed& pert);
+
+// AdjointTap's chain mode: the seeds' directions on a value-only copy, d(output)/d(seed) into
+// the tap's rows, then the evaluation proper without seeds and the outputs' own directions.
+void evaluate_chained(const Model::Impl& m, std::vector<AD>& values, const Perturbed& pert) {
+  AdjointTap& tap = *pert.tap;
+  Eigen::Index width = 0;
+  for (const std::uint8_t s : *pert.tap_seeded) width += s != 0 ? 1 : 0;
+  if (width > kMaxDerivatives) {
+    tap.overflow = true;
+    width = kMaxDerivatives;
+  }
+  AdjointTap::Block block;
+  block.seed_begin = static_cast<std::uint32_t>(tap.seeds.size());
+  block.direction = tap.output_direction;
+  block.row_begin = static_cast<std::uint32_t>(tap.rows.size());
+  tap.scratch.resize(values.size());
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    tap.scratch[k].value() = values[k].value();
+    tap.scratch[k].derivatives() = Derivatives::Zero(width);
+  }
+  const std::uint32_t first = tap.first_direction, begin = tap.window_begin, size = tap.window_size;
+  tap.chain = false;
+  tap.first_direction = 0;
+  tap.window_begin = block.seed_begin;
+  tap.window_size = static_cast<std::uint32_t>(width);
+  evaluate_impl<AD, true>(m, tap.scratch, pert);
+  block.seed_count = static_cast<std::uint32_t>(tap.seeds.size()) - block.seed_begin;
+  if (block.seed_count > static_cast<std::uint32_t>(width)) tap.overflow = true;
+  for (std::size_t v = 0; v < m.variables.size(); ++v) {
+    if (!m.variables[v].is_output) continue;
+    const Derivatives& d = tap.scratch[v].derivatives();
+    for (std::uint32_t s = 0; s < block.seed_count; ++s) {
+      const auto at = static_cast<Eigen::Index>(s);
+      tap.rows.push_back(at < d.size() ? d[at] : 0.0);
+    }
+    ++block.output_count;
+  }
+  tap.recording = false;
+  evaluate_impl<AD, true>(m, values, pert);
+  tap.recording = true;
+  tap.chain = true;
+  tap.first_direction = first;
+  tap.window_begin = begin;
+  tap.window_size = size;
+  std::uint32_t o = 0;
+  for (std::size_t v = 0; v < m.variables.size(); ++v) {
+    if (!m.variables[v].is_output) continue;
+    const auto d = static_cast<Eigen::Index>(block.direction + o++);
+    if (d < values[v].derivatives().size()) {
+      values[v].derivatives()[d] += 1.0;
+    } else {
+      tap.overflow = true;
+    }
+  }
+  tap.output_direction += block.output_count;
+  tap.blocks.push_back(block);
+}
+
+template <class T, bool kPerturbed>
 void evaluate_impl(const Model::Impl& m, std::vector<T>& values, const Perturbed& pert) {
+  if constexpr (kPerturbed && !kIsDouble<T>) {
+    if (pert.tap && pert.tap->recording && pert.tap->chain) {
+      evaluate_chained(m, values, pert);
+      return;
+    }
+  }
   const Program& p = m.program;
   if (values.size() != m.variables.size()) {
     throw std::invalid_argument(m.path + ": evaluate() needs " +

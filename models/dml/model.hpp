@@ -169,15 +169,39 @@ struct AdjointTap {
     std::uint32_t point_begin = 0;      // into points and weights
     std::uint32_t point_count = 0;
   };
+  // Chain mode (the adjoint's backward pass: the Jacobian and the seeds' products in one AD
+  // pass). The chain rule at the model's boundary, d(result)/d(seed) = sum over outputs o of
+  // d(result)/d(o) d(o)/d(seed), keeps the seeds' directions inside the model: a tapped AD
+  // evaluation first runs on a value-only copy of its inputs with one direction per seeded
+  // variable (the seeds are recorded there, local direction k - block seed_begin), which gives
+  // d(o)/d(seed) for every <isOutput/> variable o (rows, output by output), then runs as usual
+  // without seeds and adds direction `output_direction` (then the next ones) to its outputs,
+  // so that the caller's AD result carries d(result)/d(o). A model with more than
+  // kMaxDerivatives seeded variables, or outputs past the caller's width, sets `overflow`.
+  struct Block {
+    std::uint32_t seed_begin = 0, seed_count = 0;  // into seeds
+    std::uint32_t direction = 0;                   // of its first output
+    std::uint32_t output_count = 0;
+    std::uint32_t row_begin = 0;  // into rows: output_count rows of seed_count
+  };
   bool recording = false;  // off: the tap neither seeds nor records (the solver's Jacobian passes)
   std::uint32_t first_direction = 0, window_begin = 0, window_size = 0;
+  bool chain = false;
+  bool overflow = false;
+  std::uint32_t output_direction = 0;
   std::vector<Seed> seeds;
   std::vector<std::uint32_t> points;  // flat index in the table, last index fastest
   std::vector<double> weights;
+  std::vector<Block> blocks;
+  std::vector<double> rows;
+  std::vector<AD> scratch;  // the value-only copy of a chained evaluation
   void clear() {
     seeds.clear();
     points.clear();
     weights.clear();
+    blocks.clear();
+    rows.clear();
+    overflow = false;
   }
 };
 

@@ -11,6 +11,7 @@ add_executable(gnomon_dml_tests
   malformed_test.cpp
   metadata_test.cpp
   synthetic_test.cpp
+  tap_chain_test.cpp
   table_test.cpp
   uncertainty_test.cpp
   variable_flags_test.cpp

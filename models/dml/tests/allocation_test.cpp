@@ -40,6 +40,32 @@ TEST(Allocation, AdEvaluationAllocatesNothing) {
   EXPECT_EQ(allocations_during_evaluate<AD>("twostage_inertia.dml"), 0);
 }
 
+// The adjoint's chained tap pass (AdjointTap::chain) on every table of F16_aero: the value-only
+// copy and the rows live in the tap and keep their capacity.
+TEST(Allocation, ChainedTapEvaluationAllocatesNothingOnceWarm) {
+  const Model m = Model::load(test::data_file("F16_aero.dml"));
+  AdjointTap tap;
+  std::vector<std::uint8_t> seeded(m.variables().size(), 0);
+  for (const TableInfo& t : m.tables()) seeded[m.index(t.output)] = 1;
+  Perturbation p(m);
+  p.set_tap(&tap, &seeded, 0);
+  std::vector<AD> v = m.initial_values<AD>();
+  const auto evaluate = [&] {
+    for (AD& x : v) x.derivatives() = Derivatives::Ones(26);  // 17 states, 9 outputs
+    tap.clear();
+    tap.recording = true;
+    tap.chain = true;
+    tap.output_direction = 17;
+    m.evaluate(v, p);
+  };
+  evaluate();  // warm
+  ASSERT_EQ(tap.seeds.size(), m.tables().size());
+  ASSERT_FALSE(tap.overflow);
+  const long before = gnomon::test::allocations();
+  for (int i = 0; i < 10; ++i) evaluate();
+  EXPECT_EQ(gnomon::test::allocations() - before, 0);
+}
+
 TEST(Allocation, CounterSeesAllocations) {
   // If this reads 0 the counter is not wired in.
   const long before = gnomon::test::allocations();
