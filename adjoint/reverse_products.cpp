@@ -161,7 +161,12 @@ bool ReverseProducts::chain_pass(double t, std::span<const double> y, Eigen::Mat
     const auto& d = yd_[static_cast<std::size_t>(i)].derivatives();
     for (Eigen::Index c = 0; c < n; ++c) jac(i, c) = c < d.size() ? d[c] : 0.0;
   }
-  if (tap_.overflow || n + outputs > chain_width_) return false;
+  if (tap_.overflow || n + outputs > chain_width_) {
+    // More tapped outputs than the last pass had: once more at full width.
+    if (chain_width_ >= kMaxDerivatives) return false;
+    chain_width_ = kMaxDerivatives;
+    return chain_pass(t, y, jac);
+  }
   outputs_ = static_cast<std::size_t>(outputs);
   fo_.resize(n_ * outputs_);
   go_.resize(outputs_);

@@ -653,8 +653,16 @@ void evaluate_chained(const Model::Impl& m, std::vector<AD>& values, const Pertu
   evaluate_impl<AD, true>(m, tap.scratch, pert);
   block.seed_count = static_cast<std::uint32_t>(tap.seeds.size()) - block.seed_begin;
   if (block.seed_count > static_cast<std::uint32_t>(width)) tap.overflow = true;
+  // An output no seed reaches here (a reference length, a coefficient whose tables are not
+  // seeded) needs no direction: its share of the products is zero.
+  const auto seeded_output = [&](std::size_t v) {
+    if (!m.variables[v].is_output) return false;
+    const Derivatives& d = tap.scratch[v].derivatives();
+    const Eigen::Index count = std::min<Eigen::Index>(d.size(), block.seed_count);
+    return count > 0 && (d.head(count).array() != 0.0).any();
+  };
   for (std::size_t v = 0; v < m.variables.size(); ++v) {
-    if (!m.variables[v].is_output) continue;
+    if (!seeded_output(v)) continue;
     const Derivatives& d = tap.scratch[v].derivatives();
     for (std::uint32_t s = 0; s < block.seed_count; ++s) {
       const auto at = static_cast<Eigen::Index>(s);
@@ -671,7 +679,7 @@ void evaluate_chained(const Model::Impl& m, std::vector<AD>& values, const Pertu
   tap.window_size = size;
   std::uint32_t o = 0;
   for (std::size_t v = 0; v < m.variables.size(); ++v) {
-    if (!m.variables[v].is_output) continue;
+    if (!seeded_output(v)) continue;
     const auto d = static_cast<Eigen::Index>(block.direction + o++);
     if (d < values[v].derivatives().size()) {
       values[v].derivatives()[d] += 1.0;

@@ -174,10 +174,11 @@ struct AdjointTap {
   // d(result)/d(o) d(o)/d(seed), keeps the seeds' directions inside the model: a tapped AD
   // evaluation first runs on a value-only copy of its inputs with one direction per seeded
   // variable (the seeds are recorded there, local direction k - block seed_begin), which gives
-  // d(o)/d(seed) for every <isOutput/> variable o (rows, output by output), then runs as usual
-  // without seeds and adds direction `output_direction` (then the next ones) to its outputs,
-  // so that the caller's AD result carries d(result)/d(o). A model with more than
-  // kMaxDerivatives seeded variables, or outputs past the caller's width, sets `overflow`.
+  // d(o)/d(seed) for every <isOutput/> variable o (rows, output by output, only for the outputs
+  // some seed reaches at this evaluation), then runs as usual without seeds and adds direction
+  // `output_direction` (then the next ones) to those outputs, so that the caller's AD result
+  // carries d(result)/d(o). A model with more than kMaxDerivatives seeded variables, or
+  // outputs past the caller's width, sets `overflow`.
   struct Block {
     std::uint32_t seed_begin = 0, seed_count = 0;  // into seeds
     std::uint32_t direction = 0;                   // of its first output

@@ -13,8 +13,8 @@
 namespace gnomon::dml {
 namespace {
 
-// T(x) tabulated on 0, 1, 2 as 0, 10, 40 (linear between); y = u T + 3 x, z = T^2, both
-// outputs; T is not one.
+// T(x) tabulated on 0, 1, 2 as 0, 10, 40 (linear between); y = u T + 3 x, z = T^2 and
+// w = 2 u, all outputs; T is not one.
 Model hand_model() {
   const std::string body =
       "<variableDef name=\"x\" varID=\"x\" units=\"nd\"><isInput/></variableDef>\n"
@@ -25,6 +25,8 @@ Model hand_model() {
       "</apply></math></calculation><isOutput/></variableDef>\n"
       "<variableDef name=\"z\" varID=\"z\" units=\"nd\"><calculation><math><apply><times/>"
       "<ci>T</ci><ci>T</ci></apply></math></calculation><isOutput/></variableDef>\n"
+      "<variableDef name=\"w\" varID=\"w\" units=\"nd\"><calculation><math><apply><times/>"
+      "<cn>2</cn><ci>u</ci></apply></math></calculation><isOutput/></variableDef>\n"
       "<breakpointDef bpID=\"X\"><bpVals>0 1 2</bpVals></breakpointDef>\n"
       "<griddedTableDef gtID=\"G\"><breakpointRefs><bpRef bpID=\"X\"/></breakpointRefs>"
       "<dataTable>0 10 40</dataTable></griddedTableDef>\n"
@@ -64,6 +66,12 @@ TEST(TapChain, OutputsGetTheirDirectionsAndTheSeedsRowsByHand) {
   EXPECT_DOUBLE_EQ(z.derivatives()[1], 0.0);
   EXPECT_DOUBLE_EQ(z.derivatives()[2], 0.0);
   EXPECT_DOUBLE_EQ(z.derivatives()[3], 1.0);
+  // w does not depend on T: no direction of its own.
+  const AD& w = v[m.index("w")];
+  EXPECT_DOUBLE_EQ(w.derivatives()[0], 0.0);
+  EXPECT_DOUBLE_EQ(w.derivatives()[1], 2.0);
+  EXPECT_DOUBLE_EQ(w.derivatives()[2], 0.0);
+  EXPECT_DOUBLE_EQ(w.derivatives()[3], 0.0);
   EXPECT_FALSE(tap.overflow);
   EXPECT_EQ(tap.output_direction, 4u);
   // One seed (T), its lookup's two points at weight 1/2 each.
