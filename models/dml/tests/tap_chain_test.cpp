@@ -107,6 +107,7 @@ TEST(TapChain, OutputsPastTheCallersWidthOverflow) {
   std::vector<AD> v = m.initial_values<AD>();
   for (AD& a : v) a = ad_constant(a.value(), 3);  // room for y's direction, not z's
   v[m.index("x")] = AD(0.5, 3, 0);
+  v[m.index("u")] = ad_constant(2.0, 3);  // so that T reaches y as well as z
   tap.recording = true;
   tap.chain = true;
   tap.output_direction = 2;
