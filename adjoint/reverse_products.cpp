@@ -128,7 +128,7 @@ void ReverseProducts::f(double t, std::span<const double> y, std::span<double> y
 
 void ReverseProducts::jacobian(double t, std::span<const double> y, Eigen::MatrixXd& jac) {
   begin_noting();
-  eom::jacobian(sc_.environment, *sc_.vehicle, run_, t, y, jac);
+  eom::jacobian(sc_.environment, *sc_.vehicle, run_, t, y, jac, jac_scratch_);
   end_noting();
 }
 
