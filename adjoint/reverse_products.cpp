@@ -14,6 +14,55 @@ namespace gnomon::adjoint {
 
 namespace {
 constexpr std::uint32_t kWindow = static_cast<std::uint32_t>(kMaxDerivatives);
+
+// d(f_i)/d(seed k) at [i * seeds + k], from a tap pass's directions.
+std::vector<double> seed_columns(const std::vector<AD>& yd, std::size_t seeds) {
+  std::vector<double> out(yd.size() * seeds, 0.0);
+  for (std::size_t i = 0; i < yd.size(); ++i) {
+    const auto& d = yd[i].derivatives();
+    const auto count = std::min(seeds, static_cast<std::size_t>(d.size()));
+    for (std::size_t k = 0; k < count; ++k) out[i * seeds + k] = d[static_cast<Eigen::Index>(k)];
+  }
+  return out;
+}
+
+// The same by the chain: d(f_i)/d(output j) (fo) times the tap's d(output)/d(seed) rows.
+std::vector<double> chained_columns(const dml::AdjointTap& tap, const std::vector<double>& fo,
+                                    std::size_t n, std::size_t outputs, std::size_t seeds) {
+  std::vector<double> out(n * seeds, 0.0);
+  for (const dml::AdjointTap::Block& b : tap.blocks) {
+    for (std::uint32_t o = 0; o < b.output_count; ++o) {
+      const std::size_t j = b.direction - n + o;
+      for (std::uint32_t s = 0; s < b.seed_count; ++s) {
+        const double row = tap.rows[b.row_begin + o * b.seed_count + s];
+        for (std::size_t i = 0; i < n; ++i)
+          out[i * seeds + b.seed_begin + s] += fo[i * outputs + j] * row;
+      }
+    }
+  }
+  return out;
+}
+
+bool same_seeds(const std::vector<dml::AdjointTap::Seed>& a,
+                const std::vector<dml::AdjointTap::Seed>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const auto& x, const auto& y) {
+    return x.owner == y.owner && x.var == y.var;
+  });
+}
+
+// Row by row (the rows' scales differ: positions' rates, angular accelerations), to 1e-10 of
+// the row's largest.
+bool rows_agree(const std::vector<double>& a, const std::vector<double>& b, std::size_t n,
+                std::size_t seeds) {
+  for (std::size_t i = 0; i < n; ++i) {
+    double scale = 0.0;
+    for (std::size_t k = 0; k < seeds; ++k) scale = std::max(scale, std::abs(b[i * seeds + k]));
+    for (std::size_t k = 0; k < seeds; ++k) {
+      if (std::abs(a[i * seeds + k] - b[i * seeds + k]) > 1e-10 * scale) return false;
+    }
+  }
+  return true;
+}
 }  // namespace
 
 ReverseProducts::ReverseProducts(const GradientProblem& problem)
@@ -191,44 +240,10 @@ bool ReverseProducts::chain_agrees(double t, std::span<const double> y, Eigen::M
   tap_pass(t, y, 0, false);
   const std::size_t seeds = tap_.seeds.size();
   if (seeds == 0 || seeds > static_cast<std::size_t>(tap_.window_size)) return false;
-  std::vector<double> direct(n_ * seeds, 0.0);
-  for (std::size_t i = 0; i < n_; ++i) {
-    const auto& d = yd_[i].derivatives();
-    for (std::size_t k = 0; k < seeds; ++k) {
-      const auto at = static_cast<Eigen::Index>(k);
-      direct[i * seeds + k] = at < d.size() ? d[at] : 0.0;
-    }
-  }
+  const std::vector<double> direct = seed_columns(yd_, seeds);
   const std::vector<dml::AdjointTap::Seed> direct_seeds = tap_.seeds;
-  if (!chain_pass(t, y, jac) || tap_.seeds.size() != seeds) return false;
-  for (std::size_t k = 0; k < seeds; ++k) {
-    if (tap_.seeds[k].owner != direct_seeds[k].owner || tap_.seeds[k].var != direct_seeds[k].var) {
-      return false;
-    }
-  }
-  // d(f_i)/d(seed) by the chain, against the direct pass, row by row (the rows' scales differ).
-  std::vector<double> chained(n_ * seeds, 0.0);
-  const std::size_t n = n_;
-  for (const dml::AdjointTap::Block& b : tap_.blocks) {
-    for (std::uint32_t o = 0; o < b.output_count; ++o) {
-      const std::size_t j = b.direction - n + o;
-      for (std::uint32_t s = 0; s < b.seed_count; ++s) {
-        const double row = tap_.rows[b.row_begin + o * b.seed_count + s];
-        for (std::size_t i = 0; i < n; ++i) {
-          chained[i * seeds + b.seed_begin + s] += fo_[i * outputs_ + j] * row;
-        }
-      }
-    }
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    double scale = 0.0;
-    for (std::size_t k = 0; k < seeds; ++k)
-      scale = std::max(scale, std::abs(direct[i * seeds + k]));
-    for (std::size_t k = 0; k < seeds; ++k) {
-      if (std::abs(chained[i * seeds + k] - direct[i * seeds + k]) > 1e-10 * scale) return false;
-    }
-  }
-  return true;
+  if (!chain_pass(t, y, jac) || !same_seeds(tap_.seeds, direct_seeds)) return false;
+  return rows_agree(chained_columns(tap_, fo_, n_, outputs_, seeds), direct, n_, seeds);
 }
 
 void ReverseProducts::chain_products(std::span<const double> lambda, double scale,

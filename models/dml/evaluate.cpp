@@ -677,15 +677,15 @@ void evaluate_chained(const Model::Impl& m, std::vector<AD>& values, const Pertu
   tap.first_direction = first;
   tap.window_begin = begin;
   tap.window_size = size;
-  std::uint32_t o = 0;
+  auto d = static_cast<Eigen::Index>(block.direction);
   for (std::size_t v = 0; v < m.variables.size(); ++v) {
     if (!seeded_output(v)) continue;
-    const auto d = static_cast<Eigen::Index>(block.direction + o++);
     if (d < values[v].derivatives().size()) {
       values[v].derivatives()[d] += 1.0;
     } else {
       tap.overflow = true;
     }
+    ++d;
   }
   tap.output_direction += block.output_count;
   tap.blocks.push_back(block);
