@@ -21,15 +21,27 @@ void PlainRun(benchmark::State& state) {
 }
 BENCHMARK(PlainRun)->Unit(benchmark::kMillisecond);
 
-void GradientF16Aero(benchmark::State& state) {
+void gradient_f16_aero(benchmark::State& state, bool hold_trim) {
   const gnomon::adjoint::GradientProblem p = gnomon::adjoint::make_problem(
       gnomon::runner::resolve_case_path("atmos_13p1"), {}, "altitudeMsl_ft@20", {"F16_aero:*"},
-      gnomon::runner::UnitSystem::nasa, true);
+      gnomon::runner::UnitSystem::nasa, hold_trim);
   for (auto _ : state) {
     const gnomon::adjoint::GradientResult g = gnomon::adjoint::gradient(p);
     benchmark::DoNotOptimize(g.gradient.data());
   }
 }
+
+// `gnomon gradient atmos_13p1 --objective altitudeMsl_ft@20 --params 'F16_aero:*'` as a user
+// runs it: the trim re-solved by every point (docs/adjoint.md, "Trimmed cases").
+void GradientF16Aero(benchmark::State& state) {
+  gradient_f16_aero(state, false);
+}
 BENCHMARK(GradientF16Aero)->Unit(benchmark::kMillisecond);
+
+// The same with --hold-trim: the run from its trimmed start.
+void GradientF16AeroHeldTrim(benchmark::State& state) {
+  gradient_f16_aero(state, true);
+}
+BENCHMARK(GradientF16AeroHeldTrim)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -48,7 +48,14 @@ WHAT = {
     "PlainRun17": "case 17, one run (200 s, 2001 rows)",
     "Sensitivities10Initial17": "case 17, the same run with forward sensitivities for 10 initial conditions",
     "Sensitivities10Setup": "case 13.1, building those 10 parameters' 20 perturbed scenarios (trims)",
-    "GradientF16Aero": "case 13.1, the gradient of the altitude at 20 s by F16_aero's 744 table points (adjoint)",
+    "GradientF16Aero": "case 13.1, the gradient of the altitude at 20 s by F16_aero's 744 table points (adjoint), the trim re-solved by each",
+    "GradientF16AeroHeldTrim": "the same with --hold-trim (the run from its trimmed start)",
+}
+# Ratios a claim rests on, both sides from the same run: (numerator, denominator) by benchmark.
+RATIOS = {
+    "sensitivity_bench": [("Sensitivities10", "PlainRun"), ("Sensitivities10ByAD", "PlainRun"),
+                          ("Sensitivities10Initial17", "PlainRun17")],
+    "adjoint_bench": [("GradientF16Aero", "PlainRun"), ("GradientF16AeroHeldTrim", "PlainRun")],
 }
 SCALE = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
 
@@ -76,11 +83,17 @@ def main():
     out = subprocess.run(command, check=True, capture_output=True, text=True).stdout
     print("| benchmark | what | CPU time per call (median of 5) |")
     print("|---|---|---|")
+    medians = {}
     for b in json.loads(out)["benchmarks"]:
         if b.get("aggregate_name") != "median":
             continue
         name = b["run_name"]
+        medians[name] = b["cpu_time"] * SCALE[b["time_unit"]]
         print(f"| `{name}` | {WHAT.get(name, name)} | {microseconds(b['cpu_time'], b['time_unit'])} |")
+    for num, den in RATIOS.get(args.name, []):
+        if num in medians and den in medians:
+            print(f"| `{num}` / `{den}` | cost over the plain run, same bench run | "
+                  f"{medians[num] / medians[den]:.3g}x |")
 
 
 if __name__ == "__main__":
