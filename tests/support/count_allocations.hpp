@@ -24,3 +24,28 @@ void operator delete(void* p) noexcept {
 void operator delete(void* p, std::size_t) noexcept {
   std::free(p);
 }
+// The other forms too: left to the runtime, they would allocate through its own operator new
+// (ASan's, under the sanitizer build) and be freed here with free(), which ASan reports as an
+// alloc-dealloc mismatch (std::stable_sort's nothrow temporary buffer did).
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  ++gnomon::test::g_allocations;
+  return std::malloc(size ? size : 1);
+}
+void* operator new[](std::size_t size) {
+  return operator new(size);
+}
+void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept {
+  return operator new(size, tag);
+}
+void operator delete(void* p, const std::nothrow_t&) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, const std::nothrow_t&) noexcept {
+  std::free(p);
+}
