@@ -1,39 +1,15 @@
 // The sensitivity right-hand side allocates nothing (docs/sensitivity.md, "How the derivatives
 // are computed"): the AD pass of a vehicle composed from DAVE-ML models and the whole
-// sensitivity right-hand side CVODES calls, counted by replacing the global operator new.
+// sensitivity right-hand side CVODES calls, counted by replacing the global operator new
+// (tests/support/count_allocations.hpp).
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
 #include "models/eom/system.hpp"
 #include "scenario/scenario_builder.hpp"
 #include "sensitivity/tangent.hpp"
-
-// These replace the global operator new and delete, so malloc and free do pair; GCC, seeing
-// both inlined, cannot tell.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-
-namespace {
-std::atomic<bool> counting{false};
-std::atomic<long> allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
+#include "tests/support/count_allocations.hpp"
 
 namespace gnomon::sensitivity {
 namespace {
@@ -42,11 +18,9 @@ namespace {
 template <class F>
 long allocations_of(F f) {
   f();
-  allocations = 0;
-  counting = true;
+  const long before = gnomon::test::allocations();
   f();
-  counting = false;
-  return allocations.load();
+  return gnomon::test::allocations() - before;
 }
 
 // The Navion glider (vehicles/navion.vehicle): DAVE-ML aero and inertia models, a trim that

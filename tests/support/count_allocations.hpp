@@ -6,6 +6,12 @@
 #include <cstdlib>
 #include <new>
 
+// These replace the global operator new and delete, so malloc and free do pair; GCC, seeing
+// both inlined into a test that calls new and delete, cannot tell.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+
 namespace gnomon::test {
 inline std::atomic<long> g_allocations{0};
 inline long allocations() {
