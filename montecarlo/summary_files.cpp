@@ -102,6 +102,9 @@ void write_summary(hid_t file, hid_t dcpl, const BatchLayout& layout,
     const RunRecord& r = runs[i];
     unsigned char* p = buf.data() + i * size;
     const auto put = [&](const void* src, std::size_t bytes) {
+      // An empty vector's data() may be null, which memcpy may not be given even for 0 bytes
+      // (UBSan: a batch without events).
+      if (bytes == 0) return;
       std::memcpy(p, src, bytes);
       p += bytes;
     };
