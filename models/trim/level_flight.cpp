@@ -231,16 +231,21 @@ TrimEvaluation evaluate_level(const eom::Environment& env, const models::Vehicle
   return out;
 }
 
+models::TrimDeclaration level_declaration(const models::Vehicle& vehicle) {
+  models::TrimDeclaration d = vehicle.trim_declaration();
+  if (!d.level || d.controls.size() != 2) {
+    throw TrimError("trim: vehicle " + vehicle.name() + " declares no level trim");
+  }
+  return d;
+}
+
 }  // namespace
 
 TrimEvaluation evaluate_level_trim(const eom::Environment& env, const models::Vehicle& vehicle,
                                    std::span<const double> parameters,
                                    const eom::InitialCondition& ic, const Eigen::Vector3d& x,
                                    const models::Perturbations& perturbations) {
-  const models::TrimDeclaration d = vehicle.trim_declaration();
-  if (!d.level || d.controls.size() != 2) {
-    throw TrimError("trim: vehicle " + vehicle.name() + " declares no level trim");
-  }
+  const models::TrimDeclaration d = level_declaration(vehicle);
   std::vector<double> signal_values;
   return evaluate_level(env, vehicle, d, parameters, ic, x, perturbations, signal_values);
 }
@@ -250,10 +255,7 @@ std::vector<double> level_trim_parameters(const eom::Environment& env,
                                           std::span<const double> parameters,
                                           const eom::InitialCondition& ic, const Eigen::Vector3d& x,
                                           const models::Perturbations& perturbations) {
-  const models::TrimDeclaration d = vehicle.trim_declaration();
-  if (!d.level || d.controls.size() != 2) {
-    throw TrimError("trim: vehicle " + vehicle.name() + " declares no level trim");
-  }
+  const models::TrimDeclaration d = level_declaration(vehicle);
   std::vector<double> signal_values;
   evaluate_level(env, vehicle, d, parameters, ic, x, perturbations, signal_values);
   std::vector<double> out(parameters.begin(), parameters.end());
