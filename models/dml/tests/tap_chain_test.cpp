@@ -35,6 +35,23 @@ Model hand_model() {
   return Model::load(test::write_temp("tap_chain.dml", test::dave(body)));
 }
 
+// The hand model's inputs with `width` directions: x = 0.5 along direction 0, u = 2 along
+// direction 1 or (u_seeded false) a constant.
+std::vector<AD> hand_inputs(const Model& m, int width, bool u_seeded) {
+  std::vector<AD> v = m.initial_values<AD>();
+  for (AD& a : v) a = ad_constant(a.value(), width);
+  v[m.index("x")] = AD(0.5, width, 0);
+  v[m.index("u")] = u_seeded ? AD(2.0, width, 1) : ad_constant(2.0, width);
+  return v;
+}
+
+// Chain mode with the outputs' directions from 2.
+void start_chain(AdjointTap& tap) {
+  tap.recording = true;
+  tap.chain = true;
+  tap.output_direction = 2;
+}
+
 TEST(TapChain, OutputsGetTheirDirectionsAndTheSeedsRowsByHand) {
   const Model m = hand_model();
   AdjointTap tap;
@@ -43,13 +60,8 @@ TEST(TapChain, OutputsGetTheirDirectionsAndTheSeedsRowsByHand) {
   Perturbation p(m);
   p.set_tap(&tap, &seeded, 3);
   // Directions: 0 = x, 1 = u, then the outputs y and z from 2.
-  std::vector<AD> v = m.initial_values<AD>();
-  for (AD& a : v) a = ad_constant(a.value(), 4);
-  v[m.index("x")] = AD(0.5, 4, 0);
-  v[m.index("u")] = AD(2.0, 4, 1);
-  tap.recording = true;
-  tap.chain = true;
-  tap.output_direction = 2;
+  std::vector<AD> v = hand_inputs(m, 4, true);
+  start_chain(tap);
   m.evaluate(v, p);
   // At x = 0.5: T = 5, dT/dx = 10; y = 2 * 5 + 1.5, z = 25.
   const AD& y = v[m.index("y")];
@@ -104,13 +116,9 @@ TEST(TapChain, OutputsPastTheCallersWidthOverflow) {
   seeded[m.index("T")] = 1;
   Perturbation p(m);
   p.set_tap(&tap, &seeded, 0);
-  std::vector<AD> v = m.initial_values<AD>();
-  for (AD& a : v) a = ad_constant(a.value(), 3);  // room for y's direction, not z's
-  v[m.index("x")] = AD(0.5, 3, 0);
-  v[m.index("u")] = ad_constant(2.0, 3);  // so that T reaches y as well as z
-  tap.recording = true;
-  tap.chain = true;
-  tap.output_direction = 2;
+  // Room for y's direction, not z's; u constant, so that T reaches y as well as z.
+  std::vector<AD> v = hand_inputs(m, 3, false);
+  start_chain(tap);
   m.evaluate(v, p);
   EXPECT_TRUE(tap.overflow);
 }
