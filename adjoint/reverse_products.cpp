@@ -65,23 +65,50 @@ bool rows_agree(const std::vector<double>& a, const std::vector<double>& b, std:
 }
 }  // namespace
 
+std::vector<std::vector<std::uint8_t>> tap_seeds(const GradientProblem& problem) {
+  const auto refs = problem.nominal.vehicle->dml_models();
+  std::vector<std::vector<std::uint8_t>> seeded(refs.size());
+  for (std::size_t i = 0; i < problem.names.size(); ++i) {
+    if (!problem.is_dml[i]) continue;
+    const DmlParameter& d = problem.dml[problem.where[i]];
+    const dml::Model& m = *refs[d.slot].model;
+    auto& flags = seeded[d.slot];
+    flags.resize(m.variables().size(), 0);
+    flags[d.table_point ? m.index(m.tables()[d.index].output) : d.index] = 1;
+  }
+  return seeded;
+}
+
+models::Perturbations tapped_perturbations(const simulator::Scenario& sc,
+                                           const std::vector<std::vector<std::uint8_t>>& seeded,
+                                           dml::AdjointTap& tap) {
+  const auto refs = sc.vehicle->dml_models();
+  models::Perturbations out = sc.dml_perturbations;
+  out.resize(refs.size());
+  for (std::size_t slot = 0; slot < refs.size() && slot < seeded.size(); ++slot) {
+    if (seeded[slot].empty()) continue;
+    auto p = out[slot] ? std::make_shared<dml::Perturbation>(*out[slot])
+                       : std::make_shared<dml::Perturbation>(*refs[slot].model);
+    p->set_tap(&tap, &seeded[slot], static_cast<std::uint32_t>(slot));
+    out[slot] = std::move(p);
+  }
+  return out;
+}
+
 ReverseProducts::ReverseProducts(const GradientProblem& problem)
     : problem_(problem), sc_(problem.nominal) {
   const models::Vehicle& vehicle = *sc_.vehicle;
   n_ = eom::state_size(sc_.environment, vehicle);
   const auto refs = vehicle.dml_models();
-  seeded_.resize(refs.size());
+  seeded_ = tap_seeds(problem);
   var_param_.resize(refs.size());
   point_param_.resize(refs.size());
   for (std::size_t i = 0; i < problem.names.size(); ++i) {
     if (!problem.is_dml[i]) continue;
     const DmlParameter& d = problem.dml[problem.where[i]];
     const dml::Model& m = *refs[d.slot].model;
-    auto& seeded = seeded_[d.slot];
-    seeded.resize(m.variables().size(), 0);
     if (d.table_point) {
       const dml::TableInfo& table = m.tables()[d.index];
-      seeded[m.index(table.output)] = 1;
       auto& points = point_param_[d.slot];
       points.resize(m.tables().size());
       std::size_t count = 1;
@@ -89,21 +116,11 @@ ReverseProducts::ReverseProducts(const GradientProblem& problem)
       points[d.index].resize(count, -1);
       points[d.index][d.flat] = static_cast<std::int32_t>(i);
     } else {
-      seeded[d.index] = 1;
       var_param_[d.slot].resize(m.variables().size(), -1);
       var_param_[d.slot][d.index] = static_cast<std::int32_t>(i);
     }
   }
-  // The tapped models get a perturbation of their own (a copy of the scenario's, if any).
-  models::Perturbations perturbations = sc_.dml_perturbations;
-  perturbations.resize(refs.size());
-  for (std::size_t slot = 0; slot < refs.size(); ++slot) {
-    if (seeded_[slot].empty()) continue;
-    auto p = perturbations[slot] ? std::make_shared<dml::Perturbation>(*perturbations[slot])
-                                 : std::make_shared<dml::Perturbation>(*refs[slot].model);
-    p->set_tap(&tap_, &seeded_[slot], static_cast<std::uint32_t>(slot));
-    perturbations[slot] = std::move(p);
-  }
+  const models::Perturbations perturbations = tapped_perturbations(sc_, seeded_, tap_);
   run_ = vehicle.make_run_state(sc_.vehicle_parameters, perturbations);
 
   const sensitivity::Problem& cp = problem.case_params;

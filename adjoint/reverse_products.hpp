@@ -22,6 +22,15 @@
 
 namespace gnomon::adjoint {
 
+// The tap's seeds of problem's DAVE-ML parameters, by slot: one flag per variable (a table
+// point seeds its table's output), empty for a model no parameter names.
+std::vector<std::vector<std::uint8_t>> tap_seeds(const GradientProblem& problem);
+// The scenario's perturbations with every seeded slot's a copy tapped into `tap` (`seeded`
+// and `tap` must outlive them).
+models::Perturbations tapped_perturbations(const simulator::Scenario& sc,
+                                           const std::vector<std::vector<std::uint8_t>>& seeded,
+                                           dml::AdjointTap& tap);
+
 class ReverseProducts {
  public:
   explicit ReverseProducts(const GradientProblem& problem);

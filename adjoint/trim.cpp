@@ -4,9 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <set>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
+#include "adjoint/reverse_products.hpp"
 #include "models/trim/level_flight.hpp"
 
 namespace gnomon::adjoint {
@@ -45,6 +48,41 @@ models::Perturbations offset_by(const simulator::Scenario& sc, const DmlParamete
 }
 
 }  // namespace
+
+std::vector<std::uint8_t> read_by_trim(const GradientProblem& problem) {
+  const simulator::Scenario& sc = problem.nominal;
+  dml::AdjointTap tap;
+  const std::vector<std::vector<std::uint8_t>> seeded = tap_seeds(problem);
+  const models::Perturbations tapped = tapped_perturbations(sc, seeded, tap);
+  tap.recording = true;
+  trim::evaluate_level_trim(sc.environment, *sc.vehicle, sc.vehicle_parameters, sc.initial,
+                            unknowns(problem), tapped);
+  tap.recording = false;
+  // (slot, table) looked up at all, and (slot, table, point) touched.
+  std::set<std::pair<std::uint32_t, std::uint32_t>> looked_up;
+  std::set<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>> touched;
+  for (const dml::AdjointTap::Seed& seed : tap.seeds) {
+    if (seed.point_count == 0) continue;
+    looked_up.emplace(seed.owner, seed.table);
+    for (std::uint32_t i = 0; i < seed.point_count; ++i) {
+      touched.emplace(seed.owner, seed.table, tap.points[seed.point_begin + i]);
+    }
+  }
+  std::vector<std::uint8_t> out(problem.names.size(), 0);
+  for (std::size_t j = 0; j < problem.names.size(); ++j) {
+    if (!problem.is_dml[j]) continue;
+    const DmlParameter& d = problem.dml[problem.where[j]];
+    if (!d.table_point) {
+      out[j] = 1;
+      continue;
+    }
+    const auto slot = static_cast<std::uint32_t>(d.slot);
+    const auto table = static_cast<std::uint32_t>(d.index);
+    out[j] = !looked_up.contains({slot, table}) ||
+             touched.contains({slot, table, static_cast<std::uint32_t>(d.flat)});
+  }
+  return out;
+}
 
 GradientProblem with_trim_unknowns(const GradientProblem& problem) {
   GradientProblem ext = problem;
@@ -98,8 +136,9 @@ void add_trim_term(const GradientProblem& problem, std::span<const double> dj_dz
   }
   const Eigen::Vector3d v = lu.solve(Eigen::Vector3d(dj_dz[0], dj_dz[1], dj_dz[2]));
   const double h = sensitivity::kRelativeStep;
+  const std::vector<std::uint8_t> read = read_by_trim(problem);
   for (std::size_t j = 0; j < problem.names.size() && j < grad.size(); ++j) {
-    if (!problem.is_dml[j]) continue;
+    if (!read[j]) continue;
     const DmlParameter& d = problem.dml[problem.where[j]];
     const auto residual = [&](double offset) {
       return trim::evaluate_level_trim(sc.environment, *sc.vehicle, sc.vehicle_parameters,

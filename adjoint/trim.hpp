@@ -6,7 +6,9 @@
 // one 3 x 3 solve for every parameter. dJ/dz is the adjoint's own gradient by z, taken as three
 // case parameters whose perturbed scenarios are the nominal at z +- h (not re-trimmed).
 #include <cstddef>
+#include <cstdint>
 #include <span>
+#include <vector>
 
 #include "adjoint/problem.hpp"
 
@@ -19,7 +21,14 @@ inline constexpr std::size_t kTrimUnknowns = 3;
 // problem must trim (Scenario::trim).
 GradientProblem with_trim_unknowns(const GradientProblem& problem);
 
-// grad[j] -= (R_z^-T dj_dz)^T dR/dp_j for every DAVE-ML parameter j of `problem` (by name);
+// By name: 1 for the DAVE-ML parameters the residual at the trim's solution can depend on,
+// found by a tap on one evaluation there: every variable, and the table points some lookup at
+// the trim point touched (a table with no lookup recorded counts whole). Every other point's
+// dR/dp is exactly zero: the residual never reads it.
+std::vector<std::uint8_t> read_by_trim(const GradientProblem& problem);
+
+// grad[j] -= (R_z^-T dj_dz)^T dR/dp_j for every DAVE-ML parameter j of `problem` (by name)
+// read_by_trim finds;
 // dj_dz and grad in the objective's unit. R_z is the trim's AD Jacobian at its solution, R_p
 // central differences of the residual with the offset +-h (the residual is linear in a table
 // point through the interpolation weights, and zero for a point the trim point does not read).

@@ -4,12 +4,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "adjoint/gradient.hpp"
 #include "adjoint/problem.hpp"
+#include "adjoint/trim.hpp"
+#include "models/trim/level_flight.hpp"
 #include "scenario/case_file.hpp"
 #include "scenario/dml_parameters.hpp"
 #include "sensitivity/run.hpp"
@@ -238,6 +241,45 @@ TEST(AdjointGradient, Case13p1RetrimmedMatchesForwardSensitivities) {
       EXPECT_GT(std::abs(f_term[k]), 1e-3 * std::abs(f_held[k])) << names[k];
     }
   }
+}
+
+// read_by_trim against the residual itself: every F16_aero point whose offset moves the level
+// trim's residual at case 13.1's solution is among those it names, and it names few of the 744
+// (the trim point reads 2 or 4 points of each table), so add_trim_term's differences of the
+// others, exactly zero, are not taken.
+TEST(AdjointTrim, ReadByTrimNamesEveryPointTheResidualReads) {
+  const GradientProblem p = make_problem(case_path("atmos_13p1"), {}, "altitudeMsl_m@20",
+                                         {"F16_aero:*"}, runner::UnitSystem::si, false);
+  ASSERT_TRUE(p.retrim);
+  const std::vector<std::uint8_t> read = read_by_trim(p);
+  ASSERT_EQ(read.size(), p.names.size());
+  const simulator::Scenario& sc = p.nominal;
+  const Eigen::Vector3d z(sc.trim->pitch_rad, sc.trim->controls.at(0), sc.trim->controls.at(1));
+  const auto refs = sc.vehicle->dml_models();
+  const auto residual = [&](const DmlParameter& d, double offset) {
+    models::Perturbations per = sc.dml_perturbations;
+    per.resize(refs.size());
+    auto own = per[d.slot] ? std::make_shared<dml::Perturbation>(*per[d.slot])
+                           : std::make_shared<dml::Perturbation>(*refs[d.slot].model);
+    own->add_to_table_point(d.index, d.flat, offset);
+    per[d.slot] = std::move(own);
+    return trim::evaluate_level_trim(sc.environment, *sc.vehicle, sc.vehicle_parameters, sc.initial,
+                                     z, per)
+        .residual;
+  };
+  std::size_t named = 0, moving = 0;
+  for (std::size_t j = 0; j < p.names.size(); ++j) {
+    ASSERT_TRUE(p.is_dml[j]);
+    const DmlParameter& d = p.dml[p.where[j]];
+    const bool moves = residual(d, 1e-3) != residual(d, -1e-3);
+    named += read[j];
+    moving += moves ? 1 : 0;
+    if (moves) {
+      EXPECT_TRUE(read[j]) << p.names[j];
+    }
+  }
+  EXPECT_GE(moving, 18u);
+  EXPECT_LE(named, 4u * 18);
 }
 
 // Case parameters of case 13.1 through their perturbed scenarios: the initial altitude (which
