@@ -348,6 +348,81 @@ double trajectory_step(double t) {
   return 1e-4 * std::max(1.0, std::abs(t));
 }
 
+// The vehicle's map h of one event at (t, x-, the run parameters before it), differenced:
+// along(d, e) = (h(x + e d) - h(x - e d)) / 2e on the vehicle's states.
+class MapDifferences {
+ public:
+  MapDifferences(const models::VehicleEvent& ev, double t, std::span<const double> xv,
+                 const std::vector<double>& parameters)
+      : ev_(ev),
+        t_(t),
+        xv_(xv),
+        parameters_(parameters),
+        a_(xv.size()),
+        b_(xv.size()),
+        hd_(xv.size()) {}
+
+  const std::vector<double>& along(std::span<const double> d, double e) {
+    for (std::size_t k = 0; k < xv_.size(); ++k) {
+      a_[k] = xv_[k] + e * d[k];
+      b_[k] = xv_[k] - e * d[k];
+    }
+    pa_ = parameters_;
+    pb_ = parameters_;
+    ev_.apply(t_, a_, pa_);
+    ev_.apply(t_, b_, pb_);
+    for (std::size_t k = 0; k < xv_.size(); ++k) hd_[k] = (a_[k] - b_[k]) / (2.0 * e);
+    return hd_;
+  }
+
+  // h_x d with a step that moves no component by more than 1e-7 of its size (0 for d = 0).
+  std::vector<double> hx_times(std::span<const double> d) {
+    double ratio = 0.0;
+    for (std::size_t k = 0; k < xv_.size(); ++k) {
+      ratio = std::max(ratio, std::abs(d[k]) / std::max(std::abs(xv_[k]), 1.0));
+    }
+    if (!(ratio > 0.0)) return std::vector<double>(xv_.size(), 0.0);
+    return along(d, 1e-7 / ratio);
+  }
+
+  // h_x^T l, column by column of h_x.
+  std::vector<double> hx_transpose_times(std::span<const double> l) {
+    const std::size_t nv = xv_.size();
+    std::vector<double> out(nv, 0.0), unit(nv, 0.0);
+    for (std::size_t m = 0; m < nv; ++m) {
+      unit[m] = 1.0;
+      along(unit, 1e-6 * std::max(std::abs(xv_[m]), 1.0));
+      unit[m] = 0.0;
+      for (std::size_t k = 0; k < nv; ++k) out[m] += l[k] * hd_[k];
+    }
+    return out;
+  }
+
+ private:
+  const models::VehicleEvent& ev_;
+  double t_;
+  std::span<const double> xv_;
+  const std::vector<double>& parameters_;
+  std::vector<double> a_, b_, pa_, pb_, hd_;
+};
+
+// g_x f- + g_t of a state event at (t, xv), along the trajectory's vehicle part fv.
+double event_function_rate(const models::VehicleEvent& ev, double t, std::span<const double> xv,
+                           std::span<const double> fv) {
+  const double e = trajectory_step(t);
+  std::vector<double> a(xv.size()), b(xv.size());
+  for (std::size_t k = 0; k < xv.size(); ++k) {
+    a[k] = xv[k] + e * fv[k];
+    b[k] = xv[k] - e * fv[k];
+  }
+  const double g_dot = (ev.g(t + e, a) - ev.g(t - e, b)) / (2.0 * e);
+  if (!(std::abs(g_dot) > 0.0)) {
+    throw std::runtime_error("the event " + ev.name + " at t = " + std::to_string(t) +
+                             " s: its function does not cross zero (dg/dt = 0)");
+  }
+  return g_dot;
+}
+
 // Across the vehicle event at s.t0 with the jump x+ = h(x-, p) on the vehicle's states, at
 // tau(p) (a state event g(t, x) = 0, or one scheduled a delay after another): lambda holds
 // lambda+ on entry and lambda- on return. With w = h_x f- - f+ and mu = lambda+^T w (plus the mu
@@ -372,74 +447,34 @@ void vehicle_jump(ReverseProducts& products, models::VehicleRunState& run,
   run.parameters = s.parameters;
   products.f(t, s.y0, f_plus);
   const std::span<const double> xv(s.y_minus.data() + v0, nv);
-  // The map's differences along a vehicle-state direction d: (h(x + e d) - h(x - e d)) / 2e.
-  std::vector<double> a(nv), b(nv), pa, pb, hd(nv);
-  const auto map_along = [&](std::span<const double> d, double e) {
-    for (std::size_t k = 0; k < nv; ++k) {
-      a[k] = xv[k] + e * d[k];
-      b[k] = xv[k] - e * d[k];
-    }
-    pa = s.parameters_minus;
-    pb = s.parameters_minus;
-    ev.apply(t, a, pa);
-    ev.apply(t, b, pb);
-    for (std::size_t k = 0; k < nv; ++k) hd[k] = (a[k] - b[k]) / (2.0 * e);
-  };
-  const auto step_along = [&](std::span<const double> d) {
-    double ratio = 0.0;
-    for (std::size_t k = 0; k < nv; ++k) {
-      ratio = std::max(ratio, std::abs(d[k]) / std::max(std::abs(xv[k]), 1.0));
-    }
-    return ratio > 0.0 ? 1e-7 / ratio : 0.0;
-  };
+  const std::span<const double> fv(f_minus.data() + v0, nv);
+  MapDifferences map(ev, t, xv, s.parameters_minus);
   // w = h_x f- - f+: the rigid body does not jump.
   std::vector<double> w(n);
   for (std::size_t k = 0; k < n; ++k) w[k] = f_minus[k] - f_plus[k];
-  {
-    const std::span<const double> fv(f_minus.data() + v0, nv);
-    const double e = step_along(fv);
-    std::fill(hd.begin(), hd.end(), 0.0);
-    if (e > 0.0) map_along(fv, e);
-    for (std::size_t k = 0; k < nv; ++k) w[v0 + k] = hd[k] - f_plus[v0 + k];
-  }
+  const std::vector<double> hx_f = map.hx_times(fv);
+  for (std::size_t k = 0; k < nv; ++k) w[v0 + k] = hx_f[k] - f_plus[v0 + k];
   double mu = 0.0;
   for (std::size_t k = 0; k < n; ++k) mu += lambda[k] * w[k];
   const std::span<const double> lv(lambda.data() + v0, nv);
   const ReverseProducts::EventTerms terms =
       products.event_terms(t, s.event.index, xv, s.parameters_minus, before.dparam, lv);
   // The events this one scheduled move with it, by their delay's derivative besides.
-  if (!ev.then.empty()) {
-    if (const auto it = pending.find(ev.then); it != pending.end()) {
-      for (std::size_t j = 0; j < grad.size(); ++j) grad[j] += it->second * terms.d_delay[j];
-      mu += it->second;
-      pending.erase(it);
-    }
+  if (const auto it = ev.then.empty() ? pending.end() : pending.find(ev.then);
+      it != pending.end()) {
+    for (std::size_t j = 0; j < grad.size(); ++j) grad[j] += it->second * terms.d_delay[j];
+    mu += it->second;
+    pending.erase(it);
   }
   for (std::size_t j = 0; j < grad.size(); ++j) grad[j] += terms.lambda_hp[j];
-  // h_x^T lambda+, column by column of h_x.
-  std::vector<double> hx_t_lambda(nv, 0.0), unit(nv, 0.0);
-  for (std::size_t m = 0; m < nv; ++m) {
-    unit[m] = 1.0;
-    map_along(unit, 1e-6 * std::max(std::abs(xv[m]), 1.0));
-    unit[m] = 0.0;
-    for (std::size_t k = 0; k < nv; ++k) hx_t_lambda[m] += lv[k] * hd[k];
-  }
+  const std::vector<double> hx_t_lambda = map.hx_transpose_times(lv);
   if (!ev.g) {
     for (std::size_t m = 0; m < nv; ++m) lambda[v0 + m] = hx_t_lambda[m];
     pending[ev.name] += mu;
     return;
   }
-  // g_x and dg/dt along the trajectory, g_x f- + g_t.
-  const double e = trajectory_step(t);
-  for (std::size_t k = 0; k < nv; ++k) {
-    a[k] = xv[k] + e * f_minus[v0 + k];
-    b[k] = xv[k] - e * f_minus[v0 + k];
-  }
-  const double g_dot = (ev.g(t + e, a) - ev.g(t - e, b)) / (2.0 * e);
-  if (!(std::abs(g_dot) > 0.0)) {
-    throw std::runtime_error("the event " + ev.name + " at t = " + std::to_string(t) +
-                             " s: its function does not cross zero (dg/dt = 0)");
-  }
+  const double g_dot = event_function_rate(ev, t, xv, fv);
+  std::vector<double> a(nv), b(nv);
   for (std::size_t m = 0; m < nv; ++m) {
     const double em = 1e-6 * std::max(std::abs(xv[m]), 1.0);
     std::copy(xv.begin(), xv.end(), a.begin());
@@ -452,26 +487,20 @@ void vehicle_jump(ReverseProducts& products, models::VehicleRunState& run,
   for (std::size_t j = 0; j < grad.size(); ++j) grad[j] -= mu * terms.g_p[j] / g_dot;
 }
 
-// One adjoint pass; `integrate_all` off, only the parameters the forward pass read get a
-// quadrature, and `missed` says whether the backward pass found another with a nonzero product
-// (a point the forward steps never read but an interpolated state did).
-GradientResult attempt(const GradientProblem& p, bool integrate_all, bool& missed) {
-  const auto start = std::chrono::steady_clock::now();
-  const simulator::Scenario& sc = p.nominal;
-  const solvers::IntegratorOptions& o = sc.solver;
+// The solver's linear multistep method: the adjoint is CVODES'.
+int adjoint_lmm(const solvers::IntegratorOptions& o) {
   if (o.method != solvers::Method::cvode_bdf && o.method != solvers::Method::cvode_adams) {
     throw std::invalid_argument("--solver " + solvers::method_name(o.method) +
                                 ": the adjoint is CVODES'; give cvode-bdf or cvode-adams");
   }
-  const int lmm = o.method == solvers::Method::cvode_adams ? CV_ADAMS : CV_BDF;
-  const std::vector<VehicleEventAt> vehicle_events = check_events(p);
-  ReverseProducts products(p);
-  const std::size_t n = products.state_size();
-  const std::size_t np = products.num_params();
-  const double T = p.objective.time_s;
+  return o.method == solvers::Method::cvode_adams ? CV_ADAMS : CV_BDF;
+}
 
-  // Segments between the events before T: the command events in the run loop's order (time,
-  // then name) and the vehicle events at the times the nominal run located them.
+// The events before T that split the run into segments, in time order: the command events in
+// the run loop's order (time, then name) and the vehicle events at the times the nominal run
+// located them.
+std::vector<Break> breaks_before(const simulator::Scenario& sc,
+                                 const std::vector<VehicleEventAt>& vehicle_events, double T) {
   std::vector<std::size_t> order(sc.time_events.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -479,122 +508,177 @@ GradientResult attempt(const GradientProblem& p, bool integrate_all, bool& misse
     const auto& eb = sc.time_events[b];
     return ea.t_s != eb.t_s ? ea.t_s < eb.t_s : ea.name < eb.name;
   });
-  std::vector<Break> events;  // applied before T
+  std::vector<Break> out;
   for (const std::size_t i : order) {
-    if (sc.time_events[i].t_s < T) events.push_back({sc.time_events[i].t_s, false, i});
+    if (sc.time_events[i].t_s < T) out.push_back({sc.time_events[i].t_s, false, i});
   }
-  for (const VehicleEventAt& e : vehicle_events) events.push_back({e.t, true, e.index});
-  std::stable_sort(events.begin(), events.end(),
+  for (const VehicleEventAt& e : vehicle_events) out.push_back({e.t, true, e.index});
+  std::stable_sort(out.begin(), out.end(),
                    [](const Break& a, const Break& b) { return a.t < b.t; });
-  const std::vector<models::VehicleEvent> vehicle_maps = sc.vehicle->vehicle_events();
-  const std::size_t v0 = eom::kRigidBodyStates;
-  const std::size_t nv = sc.vehicle->num_vehicle_states();
+  return out;
+}
 
-  User user;
-  user.products = &products;
-  solvers::sundials::Context ctx;
-  models::VehicleRunState& run = products.run();
-  std::vector<double> y = simulator::initial_state(sc);
-  products.difference_unreached(0.0, y);
+// One adjoint pass; `integrate_all` off, only the parameters the forward pass read get a
+// quadrature, and `missed` says whether the backward pass found another with a nonzero product
+// (a point the forward steps never read but an interpolated state did).
+class AdjointPass {
+ public:
+  AdjointPass(const GradientProblem& p, bool integrate_all)
+      : p_(p),
+        lmm_(adjoint_lmm(p.nominal.solver)),
+        breaks_(breaks_before(p.nominal, check_events(p), p.objective.time_s)),
+        products_(p),
+        run_(products_.run()),
+        vehicle_maps_(p.nominal.vehicle->vehicle_events()),
+        integrate_all_(integrate_all) {
+    user_.products = &products_;
+  }
 
-  std::vector<Segment> segments;
-  GradientResult result;
-  double t = 0.0;
-  products.note_reads(!integrate_all);
-  for (std::size_t k = 0; k <= events.size(); ++k) {
-    Segment s;
-    if (k > 0) {
-      const Break& b = events[k - 1];
-      s.event = b;
-      if (b.vehicle) {
-        // The vehicle's map on its states and the run parameters, as the run loop applies it.
-        s.y_minus = y;
-        s.parameters_minus = run.parameters;
-        const std::span<double> xv(y.data() + v0, nv);
-        products.event_dparam(t, b.index, xv, run.parameters);
-        vehicle_maps[b.index].apply(t, xv, run.parameters);
+  GradientResult run(bool& missed) {
+    const std::size_t n = products_.state_size();
+    const std::size_t np = products_.num_params();
+    std::vector<double> y = forward();
+    gather_integrated();
+    std::vector<double> integrals(user_.integrated.size(), 0.0);
+    std::vector<double> lambda(n), grad(np, 0.0);
+    result_.value =
+        products_.objective(p_.objective.time_s, y, lambda, grad) * p_.objective.to_output;
+    backward(lambda, integrals, grad);
+    for (std::size_t k = 0; k < integrals.size(); ++k) grad[user_.integrated[k]] += integrals[k];
+    missed = user_.missed;
+    // lambda(0)^T dy0/dp.
+    for (std::size_t j = 0; j < np; ++j) {
+      if (p_.is_dml[j]) continue;
+      const std::vector<double> s0 = products_.initial_sensitivity(j);
+      for (std::size_t i = 0; i < n && i < s0.size(); ++i) grad[j] += lambda[i] * s0[i];
+    }
+    result_.gradient.resize(np);
+    for (std::size_t j = 0; j < np; ++j) result_.gradient[j] = grad[j] * p_.objective.to_output;
+    result_.segments = segments_.size();
+    result_.wall_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    result_.integrated = user_.integrated.size();
+    return result_;
+  }
+
+ private:
+  // The forward pass segment by segment, storing checkpoints: the state at T.
+  std::vector<double> forward() {
+    const simulator::Scenario& sc = p_.nominal;
+    std::vector<double> y = simulator::initial_state(sc);
+    products_.difference_unreached(0.0, y);
+    double t = 0.0;
+    products_.note_reads(!integrate_all_);
+    for (std::size_t k = 0; k <= breaks_.size(); ++k) {
+      Segment s;
+      if (k > 0) apply_break(breaks_[k - 1], t, y, s);
+      s.t0 = t;
+      s.t1 = k < breaks_.size() ? std::max(t, breaks_[k].t) : p_.objective.time_s;
+      s.y0 = y;
+      s.parameters = run_.parameters;
+      s.dparam = products_.dparam();
+      if (s.t1 > s.t0) {
+        s.solver = std::make_unique<Cvodes>(ctx_.get(), lmm_, user_, s.t0, y, sc.solver);
+        s.solver->forward(s.t1, y);
+        result_.forward_steps += s.solver->forward_steps;
+      }
+      t = s.t1;
+      segments_.push_back(std::move(s));
+    }
+    products_.note_reads(false);
+    return y;
+  }
+
+  // The event b at t, as the run loop applies it: a vehicle's map on its states and the run
+  // parameters, or a command event's changes.
+  void apply_break(const Break& b, double t, std::vector<double>& y, Segment& s) {
+    s.event = b;
+    if (b.vehicle) {
+      const std::size_t v0 = eom::kRigidBodyStates;
+      s.y_minus = y;
+      s.parameters_minus = run_.parameters;
+      const std::span<double> xv(y.data() + v0, p_.nominal.vehicle->num_vehicle_states());
+      products_.event_dparam(t, b.index, xv, run_.parameters);
+      vehicle_maps_[b.index].apply(t, xv, run_.parameters);
+      return;
+    }
+    for (const auto& ch : p_.nominal.time_events[b.index].changes) {
+      double& v = run_.parameters[ch.slot];
+      v = ch.increment ? v + ch.value_si : ch.value_si;
+    }
+    products_.command_dparam(b.index);
+  }
+
+  void gather_integrated() {
+    const std::size_t np = products_.num_params();
+    if (integrate_all_) {
+      user_.integrated.resize(np);
+      for (std::size_t j = 0; j < np; ++j) user_.integrated[j] = j;
+    } else {
+      user_.integrated = products_.integrated_params();
+    }
+    user_.is_integrated.assign(np, 0);
+    for (const std::size_t j : user_.integrated) user_.is_integrated[j] = 1;
+    user_.full.assign(np, 0.0);
+  }
+
+  // From T back to 0 through the segments: lambda(0) into lambda, the quadratures into
+  // integrals, the events' terms into grad.
+  void backward(std::span<double> lambda, std::span<double> integrals, std::span<double> grad) {
+    // lambda^T (h_x f- - f+) of scheduled events, waiting for the event that scheduled them.
+    std::map<std::string, double> pending;
+    for (std::size_t k = segments_.size(); k-- > 0;) {
+      Segment& s = segments_[k];
+      run_.parameters = s.parameters;
+      products_.dparam() = s.dparam;
+      if (s.solver) {
+        s.solver->backward(ctx_.get(), lmm_, s.t1, s.t0, lambda, integrals, p_.nominal.solver);
+        result_.backward_steps += s.solver->backward_steps;
+        s.solver.reset();
+      }
+      if (k == 0) break;
+      if (s.event.vehicle) {
+        vehicle_jump(products_, run_, vehicle_maps_[s.event.index], s, segments_[k - 1], lambda,
+                     grad, pending);
       } else {
-        const simulator::CommandEvent& ev = sc.time_events[b.index];
-        for (const auto& ch : ev.changes) {
-          double& v = run.parameters[ch.slot];
-          v = ch.increment ? v + ch.value_si : ch.value_si;
-        }
-        products.command_dparam(b.index);
+        command_jump(s, segments_[k - 1], lambda, grad);
       }
     }
-    s.t0 = t;
-    s.t1 = k < events.size() ? std::max(t, events[k].t) : T;
-    s.y0 = y;
-    s.parameters = run.parameters;
-    s.dparam = products.dparam();
-    if (s.t1 > s.t0) {
-      s.solver = std::make_unique<Cvodes>(ctx.get(), lmm, user, s.t0, y, o);
-      s.solver->forward(s.t1, y);
-      result.forward_steps += s.solver->forward_steps;
-    }
-    t = s.t1;
-    segments.push_back(std::move(s));
   }
 
-  // The objective at T, then backwards through the segments.
-  products.note_reads(false);
-  if (integrate_all) {
-    user.integrated.resize(np);
-    for (std::size_t j = 0; j < np; ++j) user.integrated[j] = j;
-  } else {
-    user.integrated = products.integrated_params();
+  // The command event at s.t0: a parameter that moves its time adds lambda^T (f- - f+) dtau/dp.
+  void command_jump(const Segment& s, const Segment& before, std::span<const double> lambda,
+                    std::span<double> grad) {
+    const std::vector<double> dtau = products_.event_time_derivatives(s.event.index);
+    if (std::none_of(dtau.begin(), dtau.end(), [](double d) { return d != 0.0; })) return;
+    const std::size_t n = lambda.size();
+    std::vector<double> f_minus(n), f_plus(n);
+    run_.parameters = before.parameters;
+    products_.f(s.t0, s.y0, f_minus);
+    run_.parameters = s.parameters;
+    products_.f(s.t0, s.y0, f_plus);
+    double jump = 0.0;
+    for (std::size_t i = 0; i < n; ++i) jump += lambda[i] * (f_minus[i] - f_plus[i]);
+    for (std::size_t j = 0; j < grad.size(); ++j) grad[j] += jump * dtau[j];
   }
-  user.is_integrated.assign(np, 0);
-  for (const std::size_t j : user.integrated) user.is_integrated[j] = 1;
-  user.full.assign(np, 0.0);
-  std::vector<double> integrals(user.integrated.size(), 0.0);
-  std::vector<double> lambda(n), grad(np, 0.0), f_minus(n), f_plus(n);
-  result.value = products.objective(T, y, lambda, grad) * p.objective.to_output;
-  // lambda^T (h_x f- - f+) of scheduled events, waiting for the event that scheduled them.
-  std::map<std::string, double> pending;
-  for (std::size_t k = segments.size(); k-- > 0;) {
-    Segment& s = segments[k];
-    run.parameters = s.parameters;
-    products.dparam() = s.dparam;
-    if (s.solver) {
-      s.solver->backward(ctx.get(), lmm, s.t1, s.t0, lambda, integrals, o);
-      result.backward_steps += s.solver->backward_steps;
-      s.solver.reset();
-    }
-    if (k == 0) break;
-    if (s.event.vehicle) {
-      vehicle_jump(products, run, vehicle_maps[s.event.index], s, segments[k - 1], lambda, grad,
-                   pending);
-      continue;
-    }
-    // The event at s.t0: a parameter that moves its time adds lambda^T (f- - f+) dtau/dp.
-    const std::vector<double> dtau = products.event_time_derivatives(s.event.index);
-    if (std::any_of(dtau.begin(), dtau.end(), [](double d) { return d != 0.0; })) {
-      const std::vector<double>& y_event = s.y0;
-      run.parameters = segments[k - 1].parameters;
-      products.f(s.t0, y_event, f_minus);
-      run.parameters = s.parameters;
-      products.f(s.t0, y_event, f_plus);
-      double jump = 0.0;
-      for (std::size_t i = 0; i < n; ++i) jump += lambda[i] * (f_minus[i] - f_plus[i]);
-      for (std::size_t j = 0; j < np; ++j) grad[j] += jump * dtau[j];
-    }
-  }
-  for (std::size_t k = 0; k < integrals.size(); ++k) grad[user.integrated[k]] += integrals[k];
-  missed = user.missed;
-  // lambda(0)^T dy0/dp.
-  for (std::size_t j = 0; j < np; ++j) {
-    if (p.is_dml[j]) continue;
-    const std::vector<double> s0 = products.initial_sensitivity(j);
-    for (std::size_t i = 0; i < n && i < s0.size(); ++i) grad[j] += lambda[i] * s0[i];
-  }
-  result.gradient.resize(np);
-  for (std::size_t j = 0; j < np; ++j) result.gradient[j] = grad[j] * p.objective.to_output;
-  result.segments = segments.size();
-  result.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  result.integrated = user.integrated.size();
-  return result;
+
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  const GradientProblem& p_;
+  int lmm_;
+  std::vector<Break> breaks_;
+  ReverseProducts products_;
+  models::VehicleRunState& run_;
+  std::vector<models::VehicleEvent> vehicle_maps_;
+  bool integrate_all_;
+  User user_;
+  solvers::sundials::Context ctx_;
+  std::vector<Segment> segments_;  // after ctx_: their solvers go first
+  GradientResult result_;
+};
+
+GradientResult attempt(const GradientProblem& p, bool integrate_all, bool& missed) {
+  AdjointPass pass(p, integrate_all);
+  return pass.run(missed);
 }
 
 }  // namespace
