@@ -156,6 +156,24 @@ T ComposedVehicle::read_raw(const BoundSource& s, const Work<T>& w) const {
 }
 
 template <class T>
+void ComposedVehicle::feed_inputs(const BoundModel& bm, std::vector<T>& v, const Work<T>& w) const {
+  for (const Feed& f : bm.feeds) {
+    if (f.source.kind == BoundSource::Kind::model && f.source.si_factor == f.si_factor) {
+      // The same unit at both ends: the value as the other model wrote it, with no round
+      // trip through SI (x * f / f is not always x).
+      v[f.index] = read_raw(f.source, w);
+    } else {
+      v[f.index] = read(f.source, w) / f.si_factor;
+    }
+  }
+  if (w.fc && !w.fc->input_increments.empty()) {
+    for (const auto& inc : bm.increments) {
+      v[inc.index] += inc.factor * w.fc->input_increments[inc.input];
+    }
+  }
+}
+
+template <class T>
 void ComposedVehicle::run_models(Work<T>& w, std::span<const std::size_t> order,
                                  const VehicleRunState* run) const {
   for (std::size_t m : order) {
@@ -170,20 +188,7 @@ void ComposedVehicle::run_models(Work<T>& w, std::span<const std::size_t> order,
       }
       continue;
     }
-    for (const Feed& f : bm.feeds) {
-      if (f.source.kind == BoundSource::Kind::model && f.source.si_factor == f.si_factor) {
-        // The same unit at both ends: the value as the other model wrote it, with no round
-        // trip through SI (x * f / f is not always x).
-        v[f.index] = read_raw(f.source, w);
-      } else {
-        v[f.index] = read(f.source, w) / f.si_factor;
-      }
-    }
-    if (w.fc && !w.fc->input_increments.empty()) {
-      for (const auto& inc : bm.increments) {
-        v[inc.index] += inc.factor * w.fc->input_increments[inc.input];
-      }
-    }
+    feed_inputs(bm, v, w);
     evaluate_model(bm.model, v, run ? run->perturbation(m) : nullptr);
   }
 }

@@ -216,6 +216,9 @@ class ComposedVehicle : public VehicleBase<ComposedVehicle> {
   T read_raw(const BoundSource& s, const Work<T>& w) const;
   template <class T>
   void run_models(Work<T>& w, std::span<const std::size_t> order, const VehicleRunState* run) const;
+  // A model's inputs from what feeds them, and the case's input increments.
+  template <class T>
+  void feed_inputs(const BoundModel& bm, std::vector<T>& v, const Work<T>& w) const;
   template <class T>
   MassProperties<T> read_mass(const Work<T>& w) const;
   template <class T>
