@@ -307,14 +307,6 @@ std::vector<VehicleEventAt> check_events(const GradientProblem& p) {
                                   "command and vehicle events only (docs/adjoint.md); gnomon "
                                   "sensitivity differentiates through it");
     }
-    for (std::size_t j = 0; j < p.names.size(); ++j) {
-      if (!p.is_dml[j]) continue;
-      throw std::invalid_argument(
-          "--params " + p.names[j] + ": DAVE-ML parameters across the vehicle event " + e.name +
-          " at t = " + std::to_string(e.t) +
-          " s are not differentiated by the adjoint (their effect on the event's map and time); "
-          "gnomon sensitivity differentiates them, or take an objective before the event");
-    }
     out.push_back({e.t, static_cast<std::size_t>(it - events.begin())});
   }
   return out;

@@ -153,6 +153,7 @@ GradientProblem make_problem(const std::string& case_path,
     d.table_point = t.kind == runner::DmlTarget::Kind::table_point;
     d.index = t.index;
     d.flat = t.flat;
+    d.step = sensitivity::difference_step(runner::offset_base_value(*p.nominal.vehicle, t));
     p.is_dml.push_back(true);
     p.where.push_back(p.dml.size());
     p.dml.push_back(d);

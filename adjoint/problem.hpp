@@ -31,6 +31,9 @@ struct DmlParameter {
   bool table_point = false;
   std::size_t index = 0;  // variable, or table (Model::tables())
   std::size_t flat = 0;   // the point, last index fastest
+  // Where the adjoint differences it (a static model's variable, the trim's residual), its
+  // offset's step (sensitivity::difference_step of the value it offsets).
+  double step = sensitivity::kRelativeStep;
 };
 
 struct GradientProblem {

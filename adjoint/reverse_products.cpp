@@ -525,7 +525,7 @@ void ReverseProducts::difference_unreached(double t, std::span<const double> y) 
     // Its seeds stay (the tap records nothing for it) and it joins the differenced ones.
     CaseParam c;
     c.name = i;
-    c.h = sensitivity::kRelativeStep;
+    c.h = d.step;
     c.rhs_dependent = true;
     c.dml = true;
     const auto side = [&](Side& s, double offset) {

@@ -135,7 +135,6 @@ void add_trim_term(const GradientProblem& problem, std::span<const double> dj_dz
     throw std::runtime_error(sc.id + ": the trim's Jacobian is singular at its solution");
   }
   const Eigen::Vector3d v = lu.solve(Eigen::Vector3d(dj_dz[0], dj_dz[1], dj_dz[2]));
-  const double h = sensitivity::kRelativeStep;
   const std::vector<std::uint8_t> read = read_by_trim(problem);
   for (std::size_t j = 0; j < problem.names.size() && j < grad.size(); ++j) {
     if (!read[j]) continue;
@@ -145,7 +144,7 @@ void add_trim_term(const GradientProblem& problem, std::span<const double> dj_dz
                                        sc.initial, z, offset_by(sc, d, offset))
           .residual;
     };
-    const Eigen::Vector3d r_p = (residual(h) - residual(-h)) / (2.0 * h);
+    const Eigen::Vector3d r_p = (residual(d.step) - residual(-d.step)) / (2.0 * d.step);
     grad[j] -= v.dot(r_p);
   }
 }

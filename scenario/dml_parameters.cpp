@@ -78,6 +78,16 @@ bool is_dml_parameter(const std::string& name) {
   return name.find(':') != std::string::npos;
 }
 
+double offset_base_value(const models::Vehicle& vehicle, const DmlTarget& target) {
+  if (target.kind == DmlTarget::Kind::uncertain) return 0.0;  // a sample, not an offset
+  const models::DmlModelRef ref = vehicle.dml_models().at(target.slot);
+  if (target.kind == DmlTarget::Kind::table_point) {
+    return ref.model->table_point(target.index, target.flat);
+  }
+  if (ref.start && target.index < ref.start->size()) return (*ref.start)[target.index];
+  return ref.model->variables().at(target.index).initial_value;
+}
+
 DmlTarget find_dml_parameter(const models::Vehicle& vehicle, const std::string& name) {
   const auto colon = name.find(':');
   if (colon == std::string::npos || colon == 0 || colon + 1 == name.size()) {

@@ -36,6 +36,12 @@ bool is_dml_parameter(const std::string& name);
 // names the parameter and says what is wrong (no such model, variable, table or point).
 DmlTarget find_dml_parameter(const models::Vehicle& vehicle, const std::string& name);
 
+// The value an offset of `target` (a variable or a table point) adds to, as the vehicle loads
+// it: the variable's start value (its initialValue with the vehicle's overrides), the table
+// point's value. The differences of a DAVE-ML parameter take their step relative to it
+// (sensitivity::dml_step): an offset's own nominal is 0.
+double offset_base_value(const models::Vehicle& vehicle, const DmlTarget& target);
+
 // The run's perturbations, one per model slot that has a setting (null for the others).
 // Uncertain samples are set before offsets. Throws std::invalid_argument as find_dml_parameter.
 models::Perturbations make_perturbations(const models::Vehicle& vehicle,

@@ -3,6 +3,8 @@
 // built a central-difference step either side of each: the maps Gnomon does not differentiate
 // by AD (the case reader, the trim, the initial-state construction, a parameter's way into the
 // right-hand side) are differentiated through them.
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -27,6 +29,14 @@ struct Parameter {
 
 // The relative step: h = relative_step * max(|nominal|, 1) (docs/sensitivity.md).
 inline constexpr double kRelativeStep = 1e-5;
+
+// The step of a parameter whose differences move a value of size `scale_value`: relative_step
+// max(|scale_value|, 1). For a DAVE-ML offset (nominal 0) scale_value is the value it offsets
+// (runner::offset_base_value): 1e-5 N on a 1.7e7 N thrust is 2 700 units in the last place of
+// it, so the offset actually applied differs from the step by 1e-4 of itself.
+inline double difference_step(double scale_value, double relative_step = kRelativeStep) {
+  return relative_step * std::max(std::abs(scale_value), 1.0);
+}
 
 struct PerturbedScenarios {
   simulator::Scenario plus;   // the parameter at nominal + step

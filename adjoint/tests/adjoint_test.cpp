@@ -326,15 +326,28 @@ TEST(AdjointGradient, Case17AcrossBurnoutAndStagingMatchesForwardSensitivities) 
     const std::vector<double> f = forward_at(forward, p.objective.column, p.objective.time_s);
     expect_close(names, g.gradient, f, 1e-6, 1e-9);
   }
-  // The event maps and times by DAVE-ML parameters are not differentiated: refused.
-  const GradientProblem dml = make_problem(case_path("atmos_17"), {}, "altitudeMsl_m@150",
-                                           {"twostage_aero:sref"}, runner::UnitSystem::si, false);
-  try {
-    gradient(dml);
-    ADD_FAILURE() << "a DAVE-ML parameter across case 17's events";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("across the vehicle event"), std::string::npos)
-        << e.what();
+}
+
+// DAVE-ML parameters of case 17 across stage-1 burnout (its time moves with the stage-1 thrust
+// and Isp, through the fuel flow) and staging: the propulsion model's constants (the tap seeds
+// them), an aero table's points, the inertia model's constants. The vehicle's event functions
+// and maps read no perturbation (their thresholds and values are taken when the vehicle
+// loads), so the jumps carry no term by these parameters beyond the adjoint's own.
+TEST(AdjointGradient, Case17DmlParametersAcrossEventsMatchForwardSensitivities) {
+  const std::vector<std::string> names = {
+      "twostage_prop:stg1maxThrust",     "twostage_prop:stg1isp",
+      "twostage_aero:CD_table_def[5]",   "twostage_aero:Cm_table_def[1]",
+      "twostage_inertia:stg1burnoutIyy", "twostage_inertia:stg2igniteMass"};
+  const sensitivity::Problem forward = sensitivity::make_problem(case_path("atmos_17"), {}, names);
+  for (const std::string objective :
+       {"altitudeMsl_m@190", "bodyAngularRateWrtEi_rad_s_Pitch@100"}) {
+    SCOPED_TRACE(objective);
+    const GradientProblem p =
+        make_problem(case_path("atmos_17"), {}, objective, names, runner::UnitSystem::si, false);
+    const GradientResult g = gradient(p);
+    EXPECT_GE(g.segments, 2u);
+    const std::vector<double> f = forward_at(forward, p.objective.column, p.objective.time_s);
+    expect_close(names, g.gradient, f, 1e-6, 1e-9);
   }
 }
 

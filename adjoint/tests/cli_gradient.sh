@@ -17,8 +17,6 @@ expect_fail 2 '^gnomon gradient: --objective: give COLUMN@TIME$' -- \
   gradient atmos_09 --params initial.altitude_ft
 expect_fail 2 '^gnomon gradient: --solver radau5: the adjoint is CVODES' -- \
   gradient atmos_09 --objective altitudeMsl_ft@1 --params initial.altitude_ft --solver radau5
-expect_fail 2 '^gnomon gradient: --params twostage_aero:sref: DAVE-ML parameters across the vehicle event stage1_burnout at t = 37\.[0-9]* s are not differentiated' -- \
-  gradient atmos_17 --objective altitudeMsl_m@150 --params twostage_aero:sref
 
 # A result: one line per parameter after the header, the cannonball's drag lowering its apex.
 mkdir -p out
@@ -42,6 +40,18 @@ if "$GNOMON" gradient atmos_13p1 --objective altitudeMsl_m@20 --units si \
   echo "ok: gradient of case 13.1, re-trimmed and held"
 else
   echo "FAIL: gradient of case 13.1: $(cat out/r.csv out/h.csv 2>&1)"; fails=$((fails + 1))
+fi
+# Case 17 by DAVE-ML parameters across burnout and staging: more stage-1 thrust, higher at
+# 190 s; more drag, lower.
+if "$GNOMON" gradient atmos_17 --objective altitudeMsl_m@190 --units si \
+     --params 'twostage_prop:stg1maxThrust,twostage_aero:CD_table_def[5]' -o out/r17.csv \
+     > out/summary17.txt &&
+   grep -q '3 segment(s)' out/summary17.txt &&
+   awk -F, 'NR == 2 && $2 > 0 {a = 1} NR == 3 && $2 < 0 {b = 1} END {exit !(a && b)}' out/r17.csv
+then
+  echo "ok: gradient of case 17 by DAVE-ML parameters across its events"
+else
+  echo "FAIL: gradient of case 17: $(cat out/summary17.txt out/r17.csv 2>&1)"; fails=$((fails + 1))
 fi
 rm -rf out
 finish

@@ -219,6 +219,9 @@ class Model {
   const std::vector<TableInfo>& tables() const;
 
   std::size_t index(std::string_view var_id) const;  // throws std::out_of_range naming the id
+  // Point `flat` (last index fastest) of tables()[table] as loaded; std::out_of_range past
+  // the table.
+  double table_point(std::size_t table, std::size_t flat) const;
   bool has(std::string_view var_id) const;
 
   template <class T>
