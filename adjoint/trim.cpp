@@ -107,7 +107,8 @@ GradientProblem with_trim_unknowns(const GradientProblem& problem) {
     sensitivity::Parameter par;
     par.name = names[i];
     par.nominal = z[k];
-    par.step = sensitivity::kRelativeStep * std::max(std::abs(z[k]), 1.0);
+    par.scale = std::max(std::abs(z[k]), 1.0);
+    par.step = sensitivity::kRelativeStep * par.scale;
     // The unknowns reach the right-hand side through the run parameters only (the controls,
     // the result parameters), which the adjoint's products difference.
     par.initial_only = true;

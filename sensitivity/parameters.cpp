@@ -76,12 +76,13 @@ Problem make_problem(const std::string& case_path, const std::vector<runner::Ove
     par.name = name;
     const montecarlo::DispersionSpec one = resolve_one(case_path, base, name, *p.nominal.vehicle);
     par.nominal = one.parameters.front().nominal;
-    par.step = difference_step(
+    par.scale = difference_step(
         runner::is_dml_parameter(name)
             ? runner::offset_base_value(*p.nominal.vehicle,
                                         runner::find_dml_parameter(*p.nominal.vehicle, name))
             : par.nominal,
-        relative_step);
+        1.0);
+    par.step = relative_step * par.scale;
     par.initial_only = name.rfind("initial.", 0) == 0;
     par.through_parameters = par.initial_only || name.rfind("event.", 0) == 0;
     // The value as an override of the same name (a list component becomes the whole list).

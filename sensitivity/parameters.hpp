@@ -17,7 +17,10 @@ namespace gnomon::sensitivity {
 struct Parameter {
   std::string name;      // "initial.altitude_ft", "F16_aero:CX_tbl[3;5]"
   double nominal = 0.0;  // in the unit of its name (a DAVE-ML offset: 0)
-  double step = 0.0;     // central-difference step, in the same unit
+  // Its size, max(|nominal|, 1), or for a DAVE-ML offset max(|value it offsets|, 1): the
+  // step's scale and the sensitivity tolerances' (CVODES' pbar).
+  double scale = 1.0;
+  double step = 0.0;  // central-difference step, in the same unit
   // An [initial] key: it reaches the run only through the initial state and, when the case
   // trims, the trimmed vehicle parameters.
   bool initial_only = false;

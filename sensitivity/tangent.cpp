@@ -39,7 +39,7 @@ Tangent::Tangent(const Problem& problem, const models::VehicleRunState& run)
     Param& p = params_[j];
     const PerturbedScenarios& ps = problem.perturbed[j];
     p.h = problem.parameters[j].step;
-    p.nominal = problem.parameters[j].nominal;
+    p.scale = problem.parameters[j].scale;
     const auto side = [](Side& s, const simulator::Scenario& sc) {
       s.scenario = &sc;
       s.run = sc.vehicle->make_run_state(sc.vehicle_parameters, sc.dml_perturbations);
@@ -95,7 +95,7 @@ simulator::SensitivityRun Tangent::make_run(std::span<const double> y0) {
       throw std::logic_error("sensitivity: the initial states differ in size");
     }
     std::copy(s0.begin(), s0.end(), ss.s0.begin() + static_cast<std::ptrdiff_t>(j * n_));
-    ss.scale[j] = std::max(std::abs(p.nominal), 1.0);
+    ss.scale[j] = p.scale;
   }
   s_last_ = ss.s0;
   ss.rhs = [this](double t, std::span<const double> y, std::span<const double>,

@@ -75,7 +75,7 @@ class Tangent {
   };
   struct Param {
     double h = 0.0;
-    double nominal = 0.0;
+    double scale = 1.0;  // Parameter::scale
     bool rhs_dependent = false;
     // Reaches f only through the initial state and the vehicle's parameters (an [initial] or
     // [event] key): df/dp is the AD pass's, seeded with dparam. Otherwise (the vehicle or the

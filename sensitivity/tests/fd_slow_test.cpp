@@ -141,12 +141,14 @@ FdCheck check_13p1() {
 // (t = 79.5 s, the standard atmosphere's top layer at 86 km; the kinks of the aero tables) are
 // judged by one-sided differences (fd_check.hpp). The first row takes a step 100 times smaller:
 // the launch speed is 0.1 ft/s, and the airspeed, angle of attack and aero force are far from
-// linear over 0.02 ft/s of it, while no integration error limits that row's step.
+// linear over 0.02 ft/s of it, while no integration error limits that row's step. The stage-1
+// thrust, a DAVE-ML constant (1.7e7 N), moves the burnout time through the fuel flow.
 FdCheck check_17() {
   return {"atmos_17",
           {{"vehicle.coast_time_s", 0.3},
            {"initial.euler_deg[1]", 0.005},
-           {"initial.velocity_ned_ft_s[1]", 0.02}},
+           {"initial.velocity_ned_ft_s[1]", 0.02},
+           {"twostage_prop:stg1maxThrust", 1700.0}},
           {},
           1e-13,
           1e-6,
