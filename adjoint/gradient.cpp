@@ -197,6 +197,9 @@ class Cvodes {
   // From (t1, lambda) back to t0: lambda(t0) into lambda, the quadratures added to q.
   void backward(SUNContext ctx, int lmm, double t1, double t0, std::span<double> lambda,
                 std::span<double> q, const solvers::IntegratorOptions& o) {
+    // lambda = 0 stays 0 and adds nothing (an objective that is its own stop's column): no
+    // tolerance scales with it.
+    if (std::all_of(lambda.begin(), lambda.end(), [](double v) { return v == 0.0; })) return;
     const std::size_t n = lambda.size();
     solvers::sundials::Vector yb(n, ctx), qb(std::max<std::size_t>(q.size(), 1), ctx);
     solvers::sundials::copy(lambda, yb.get());
@@ -287,14 +290,14 @@ std::vector<VehicleEventAt> check_events(const GradientProblem& p) {
   const events::RunResult r =
       simulator::run_states(to_t, 0.0, simulator::initial_state(sc), state,
                             [](double, std::span<const double>, const models::VehicleRunState&) {});
-  if (r.stopped && r.t_final < p.objective.time_s) {
+  if (r.stopped && r.t_final < p.objective.time_s && !p.objective.at_stop) {
     throw std::invalid_argument("--objective " + p.objective.text +
                                 ": the run stops at t = " + std::to_string(r.t_final) + " s (" +
                                 r.stop_reason + "), before the objective's time");
   }
   std::vector<VehicleEventAt> out;
   for (const events::EventLogEntry& e : r.log) {
-    if (e.t >= p.objective.time_s) continue;
+    if (e.t >= p.objective.time_s || (p.objective.at_stop && e.name == "stop")) continue;
     const bool command = std::any_of(sc.time_events.begin(), sc.time_events.end(),
                                      [&](const auto& ev) { return ev.name == e.name; });
     if (command) continue;
@@ -533,8 +536,7 @@ class AdjointPass {
     gather_integrated();
     std::vector<double> integrals(user_.integrated.size(), 0.0);
     std::vector<double> lambda(n), grad(np, 0.0);
-    result_.value =
-        products_.objective(p_.objective.time_s, y, lambda, grad) * p_.objective.to_output;
+    result_.value = terminal(y, lambda, grad) * p_.objective.to_output;
     backward(lambda, integrals, grad);
     for (std::size_t k = 0; k < integrals.size(); ++k) grad[user_.integrated[k]] += integrals[k];
     missed = user_.missed;
@@ -579,6 +581,36 @@ class AdjointPass {
     }
     products_.note_reads(false);
     return y;
+  }
+
+  // lambda(T) and the explicit part of the gradient: c_x and c_p at T, and at a stop tau(p),
+  // g(tau, x(tau)) = 0 with g the stop's column less its threshold, also the time's move,
+  // dJ/dp = c_x s + c_p - (c_dot / g_dot) (g_x s + g_p) (as forward sensitivities shift the
+  // last row). The objective's value, SI.
+  double terminal(std::span<const double> y, std::span<double> lambda, std::span<double> grad) {
+    const double T = p_.objective.time_s;
+    const double value = products_.objective(T, y, lambda, grad);
+    if (!p_.objective.at_stop) return value;
+    const simulator::StopCondition& stop = p_.nominal.stops.at(p_.objective.stop);
+    std::vector<double> g_x(lambda.size(), 0.0), g_p(grad.size(), 0.0);
+    products_.column(T, y, stop.column, g_x, g_p);
+    const double g_dot = products_.column_rate(T, y, stop.column);
+    if (!(std::abs(g_dot) > 0.0)) {
+      throw std::runtime_error("the stop (" + stop.reason + ") at t = " + std::to_string(T) +
+                               " s: its column does not cross the threshold (zero rate)");
+    }
+    const double k = products_.column_rate(T, y, p_.objective.column) / g_dot;
+    for (std::size_t i = 0; i < lambda.size(); ++i) {
+      // What is left of a cancellation within rounding of its terms is zero (the stop's own
+      // column, whose value at the stop is the threshold whatever p is).
+      const double terms = std::abs(lambda[i]) + std::abs(k * g_x[i]);
+      lambda[i] -= k * g_x[i];
+      if (std::abs(lambda[i]) <= 8.0 * std::numeric_limits<double>::epsilon() * terms) {
+        lambda[i] = 0.0;
+      }
+    }
+    for (std::size_t j = 0; j < grad.size(); ++j) grad[j] -= k * g_p[j];
+    return value;
   }
 
   // The event b at t, as the run loop applies it: a vehicle's map on its states and the run

@@ -7,6 +7,7 @@
 #include "montecarlo/case_batch.hpp"
 #include "scenario/case_file.hpp"
 #include "scenario/dml_parameters.hpp"
+#include "simulator/run.hpp"
 
 namespace gnomon::adjoint {
 
@@ -14,6 +15,30 @@ namespace {
 
 [[noreturn]] void refuse(const std::string& option, const std::string& what) {
   throw std::invalid_argument(option + " " + what);
+}
+
+// COLUMN@stop: the nominal run must end at a [stop] condition on one of gnomon run's NASA
+// columns (its function is differentiated like the objective's column).
+void at_stop(const simulator::Scenario& sc, Objective& o) {
+  const simulator::RunSummary r = simulator::run(sc, [](std::span<const double>) {});
+  if (!r.result.stopped) {
+    refuse("--objective", o.text + ": the run of " + sc.id + " does not stop before t = " +
+                              std::to_string(sc.end_time_s) + " s (no [stop] condition fires)");
+  }
+  const auto it = std::find_if(sc.stops.begin(), sc.stops.end(),
+                               [&](const auto& s) { return s.reason == r.result.stop_reason; });
+  if (it == sc.stops.end() || it->column >= runner::nasa_columns().size()) {
+    refuse("--objective", o.text + ": the run stops by " + r.result.stop_reason +
+                              ", a condition the adjoint does not differentiate (a [stop] on a "
+                              "NASA column or ground_impact)");
+  }
+  if (!(r.result.t_final > 0.0)) {
+    refuse("--objective", o.text + ": the run stops at t = 0 (" + r.result.stop_reason +
+                              " holds at the start), where no parameter moves the stop");
+  }
+  o.at_stop = true;
+  o.stop = static_cast<std::size_t>(it - sc.stops.begin());
+  o.time_s = r.result.t_final;
 }
 
 Objective parse_objective(const std::string& text, const simulator::Scenario& sc,
@@ -26,18 +51,22 @@ Objective parse_objective(const std::string& text, const simulator::Scenario& sc
   o.text = text;
   o.column_name = text.substr(0, at);
   const std::string time = text.substr(at + 1);
-  std::size_t used = 0;
-  try {
-    o.time_s = std::stod(time, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != time.size() || !std::isfinite(o.time_s)) {
-    refuse("--objective", text + ": \"" + time + "\" is not a time in s");
-  }
-  if (o.time_s < 0.0 || o.time_s > sc.end_time_s) {
-    refuse("--objective", text + ": t = " + time + " s is outside the run (0 to " +
-                              std::to_string(sc.end_time_s) + " s)");
+  if (time == "stop") {
+    at_stop(sc, o);
+  } else {
+    std::size_t used = 0;
+    try {
+      o.time_s = std::stod(time, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != time.size() || !std::isfinite(o.time_s)) {
+      refuse("--objective", text + ": \"" + time + "\" is not a time in s, nor stop");
+    }
+    if (o.time_s < 0.0 || o.time_s > sc.end_time_s) {
+      refuse("--objective", text + ": t = " + time + " s is outside the run (0 to " +
+                                std::to_string(sc.end_time_s) + " s)");
+    }
   }
   const std::vector<std::string> extras = sc.vehicle->extra_column_names();
   const std::size_t nasa = runner::nasa_columns().size();
@@ -46,7 +75,9 @@ Objective parse_objective(const std::string& text, const simulator::Scenario& sc
     const auto it = std::find(names.begin(), names.end(), o.column_name);
     if (it == names.end()) continue;
     o.column = static_cast<std::size_t>(it - names.begin());
-    if (o.column == 0) refuse("--objective", text + ": the time column has no gradient");
+    if (o.column == 0 && !o.at_stop) {
+      refuse("--objective", text + ": the time column has no gradient (but at a stop: time@stop)");
+    }
     if (o.column >= nasa) {
       refuse("--objective", text + ": a vehicle column; the adjoint differentiates gnomon run's " +
                                 "NASA columns (altitudeMsl_ft, ...)");

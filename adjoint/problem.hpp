@@ -16,12 +16,16 @@
 namespace gnomon::adjoint {
 
 // "altitudeMsl_ft@20": the column (gnomon run's name, in the units it names) at time_s.
+// "longitude_deg@stop": at the time tau(p) a [stop] condition ends the run (time_s its nominal
+// value), which moves with the parameters; there the time column is an objective too (dtau/dp).
 struct Objective {
   std::string text;
   std::string column_name;
   std::size_t column = 0;  // in simulator::output_row's layout
   double time_s = 0.0;
   double to_output = 1.0;  // SI -> the column's unit
+  bool at_stop = false;
+  std::size_t stop = 0;  // Scenario::stops, when at_stop
 };
 
 // A DAVE-ML parameter: an additive offset of a variable or of one table point (in the model's

@@ -369,9 +369,12 @@ void ReverseProducts::add_lambda_fp(double t, std::span<const double> y,
   }
 }
 
-double ReverseProducts::objective(double t, std::span<const double> y, std::span<double> dc_dy,
-                                  std::span<double> out) {
-  const std::size_t c = problem_.objective.column;
+double ReverseProducts::column(double t, std::span<const double> y, std::size_t c,
+                               std::span<double> dc_dy, std::span<double> out) {
+  if (c == 0) {
+    std::fill(dc_dy.begin(), dc_dy.end(), 0.0);
+    return t;
+  }
   double value = 0.0;
   for (std::size_t first = 0; first < n_; first += kWindow) {
     const std::size_t width = std::min<std::size_t>(kWindow, n_ - first);
@@ -391,6 +394,12 @@ double ReverseProducts::objective(double t, std::span<const double> y, std::span
           d.size() > static_cast<Eigen::Index>(jj) ? d[static_cast<Eigen::Index>(jj)] : 0.0;
     }
   }
+  add_column_parameter_terms(t, y, c, out);
+  return value;
+}
+
+void ReverseProducts::add_column_parameter_terms(double t, std::span<const double> y, std::size_t c,
+                                                 std::span<double> out) {
   if (!problem_.dml.empty()) {
     std::uint32_t w0 = 0;
     do {
@@ -417,7 +426,20 @@ double ReverseProducts::objective(double t, std::span<const double> y, std::span
                           t, y, row_b_, ydot_row_);
     out[cp.name] += (row_a_[c] - row_b_[c]) / (2.0 * cp.h);
   }
-  return value;
+}
+
+double ReverseProducts::column_rate(double t, std::span<const double> y, std::size_t c) {
+  if (c == 0) return 1.0;
+  const double e = 1e-4 * std::max(1.0, std::abs(t));
+  eom::derivatives<double>(sc_.environment, *sc_.vehicle, run_, t, y, fa_, snap_);
+  std::vector<double> ya(n_), yb(n_);
+  for (std::size_t k = 0; k < n_; ++k) {
+    ya[k] = y[k] + e * fa_[k];
+    yb[k] = y[k] - e * fa_[k];
+  }
+  simulator::output_row(sc_.environment, *sc_.vehicle, run_, t + e, ya, row_a_, ydot_row_);
+  simulator::output_row(sc_.environment, *sc_.vehicle, run_, t - e, yb, row_b_, ydot_row_);
+  return (row_a_[c] - row_b_[c]) / (2.0 * e);
 }
 
 std::vector<double> ReverseProducts::initial_sensitivity(std::size_t name) const {

@@ -63,7 +63,14 @@ class ReverseProducts {
   // The objective column at (t, y): its value (SI), dc/dy into dc_dy and += its explicit
   // derivative by each parameter into out.
   double objective(double t, std::span<const double> y, std::span<double> dc_dy,
-                   std::span<double> out);
+                   std::span<double> out) {
+    return column(t, y, problem_.objective.column, dc_dy, out);
+  }
+  // The same for any of gnomon run's NASA columns (the time column: t, no derivatives).
+  double column(double t, std::span<const double> y, std::size_t c, std::span<double> dc_dy,
+                std::span<double> out);
+  // d(column c)/dt along the trajectory at (t, y): central differences over t +- e, y +- e f.
+  double column_rate(double t, std::span<const double> y, std::size_t c);
   // d(initial state)/dp_j of case parameter j (name index), from the perturbed scenarios.
   std::vector<double> initial_sensitivity(std::size_t name) const;
   // d(event time)/dp for the command event `index` of the scenario, by name (0 for DAVE-ML).
@@ -124,6 +131,10 @@ class ReverseProducts {
   // g = d(result)/d(seed k) scattered onto the parameters it stands for.
   void scatter(std::size_t seed, double g, std::span<double> out) const;
   void follow(const CaseParam& c, Side& side, double sign, std::size_t j) const;
+  // += column c's explicit derivative by every parameter at (t, y): the tap's seeds (its passes
+  // fill cols_ with the seeds' directions) and the differenced case parameters.
+  void add_column_parameter_terms(double t, std::span<const double> y, std::size_t c,
+                                  std::span<double> out);
   void begin_noting();
   void end_noting();
 

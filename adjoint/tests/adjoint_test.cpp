@@ -28,12 +28,13 @@ std::string case_path(const std::string& id) {
 // The row of a forward-sensitivity run at time t: d(column)/dp_j, SI per the parameter's unit.
 // As the reference, the sensitivities' error control runs at the state's own tolerances, not
 // at the default's ten times looser ones (sensitivity::Problem::tolerance_factor).
+// t < 0: the last row (a stop, whose time depends on the run's own steps).
 std::vector<double> forward_at(sensitivity::Problem problem, std::size_t column, double t) {
   problem.tolerance_factor = 1.0;
   std::vector<double> out;
   const std::size_t columns = simulator::num_output_columns(*problem.nominal.vehicle);
   sensitivity::run(problem, [&](std::span<const double> row, std::span<const double> d) {
-    if (std::abs(row[0] - t) > 1e-9) return;
+    if (t >= 0.0 && std::abs(row[0] - t) > 1e-9) return;
     out.clear();
     for (std::size_t j = 0; j < problem.parameters.size(); ++j)
       out.push_back(d[j * columns + column]);
@@ -351,6 +352,45 @@ TEST(AdjointGradient, Case17DmlParametersAcrossEventsMatchForwardSensitivities) 
   }
 }
 
+// An objective at the stop, where the run ends at tau(p) (case 9's cannonball climbing through
+// 10 500 ft, about 20.6 s): the adjoint's terminal condition carries the time's move, against
+// forward sensitivities' last row, which is shifted by it. The stop's own column does not move
+// at all, and the stop time itself is an objective there.
+TEST(AdjointGradient, AtAStopMatchesForwardSensitivities) {
+  const std::vector<runner::Override> set = {{"stop.when", "altitudeMsl_ft above 10500"}};
+  const std::vector<std::string> names = {"cannonball_aero:CD", "initial.altitude_ft",
+                                          "initial.velocity_ned_ft_s[2]",
+                                          "initial.velocity_ned_ft_s[0]"};
+  const sensitivity::Problem forward = sensitivity::make_problem(case_path("atmos_09"), set, names);
+  for (const std::string objective :
+       {"longitude_rad@stop", "time@stop", "eulerAngle_rad_Pitch@stop", "trueAirspeed_m_s@stop"}) {
+    SCOPED_TRACE(objective);
+    const GradientProblem p =
+        make_problem(case_path("atmos_09"), set, objective, names, runner::UnitSystem::si, false);
+    ASSERT_TRUE(p.objective.at_stop);
+    EXPECT_GT(p.objective.time_s, 20.0);
+    const GradientResult g = gradient(p);
+    const std::vector<double> f = forward_at(forward, p.objective.column, -1.0);
+    expect_close(names, g.gradient, f, 1e-6, 1e-9);
+  }
+  const GradientProblem own = make_problem(case_path("atmos_09"), set, "altitudeMsl_m@stop", names,
+                                           runner::UnitSystem::si, false);
+  for (const double d : gradient(own).gradient) EXPECT_EQ(d, 0.0);
+}
+
+// Case 1's drop through 29 000 ft: d(tau)/d(h0) = 1 / v at the stop to 1e-3 (uniform gravity,
+// SensitivityEvents.StopTimeOfADropMatchesTheClosedForm).
+TEST(AdjointGradient, StopTimeOfADropMatchesTheClosedForm) {
+  const std::vector<runner::Override> set = {{"stop.when", "altitudeMsl_ft below 29000"}};
+  const GradientProblem p = make_problem(case_path("atmos_01"), set, "time@stop",
+                                         {"initial.altitude_ft"}, runner::UnitSystem::si, false);
+  const GradientProblem v = make_problem(case_path("atmos_01"), set, "altitudeRateWrtMsl_m_s@stop",
+                                         {"initial.altitude_ft"}, runner::UnitSystem::si, false);
+  const double dtau_dh0 = gradient(p).gradient.at(0);  // s per ft
+  const double v_down = -gradient(v).value;            // m/s
+  EXPECT_NEAR(dtau_dh0, 0.3048 / v_down, 1e-3 * 0.3048 / v_down);
+}
+
 TEST(AdjointProblem, RefusesBadInput) {
   const auto refused = [](const std::string& objective, const std::vector<std::string>& params,
                           const std::string& needle, bool hold = false) {
@@ -371,6 +411,8 @@ TEST(AdjointProblem, RefusesBadInput) {
   refused("altitudeMsl_ft@1", {"cannonball_aero:nope"}, "no variable 'nope'");
   refused("altitudeMsl_ft@1", {"nope_aero:*"}, "no DAVE-ML model 'nope_aero'");
   refused("altitudeMsl_ft@1", {"initial.altitude_ft", "initial.altitude_ft"}, "given twice");
+  refused("altitudeMsl_ft@stop", {"initial.altitude_ft"}, "does not stop");
+  refused("time@3", {"initial.altitude_ft"}, "time@stop");
   // The level trim (case 13.1) re-trims; a steady-flight trim (the Navion's turn) does not.
   EXPECT_TRUE(make_problem(case_path("atmos_13p1"), {}, "altitudeMsl_ft@1", {"F16_aero:cm"},
                            runner::UnitSystem::nasa, false)

@@ -15,6 +15,8 @@ expect_fail 2 '^gnomon gradient: --params navion_aero:sref: navion_turn trims fo
   gradient navion_turn --objective altitudeMsl_m@1 --params navion_aero:sref
 expect_fail 2 '^gnomon gradient: --objective: give COLUMN@TIME$' -- \
   gradient atmos_09 --params initial.altitude_ft
+expect_fail 2 '^gnomon gradient: --objective longitude_deg@stop: the run of atmos_09 does not stop' -- \
+  gradient atmos_09 --objective longitude_deg@stop --params cannonball_aero:CD
 expect_fail 2 '^gnomon gradient: --solver radau5: the adjoint is CVODES' -- \
   gradient atmos_09 --objective altitudeMsl_ft@1 --params initial.altitude_ft --solver radau5
 

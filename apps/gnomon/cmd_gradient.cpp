@@ -56,8 +56,10 @@ int run(const po::variables_map& vm) {
                                               : "out/" + problem.nominal.id + "_gradient.csv";
   runner::AtomicOutputFile file(path);
   const adjoint::GradientResult g = adjoint::gradient(problem);
-  const std::string d = "d(" + problem.objective.column_name + "@" +
-                        number(problem.objective.time_s) + ")/d(parameter)";
+  const std::string d =
+      "d(" + problem.objective.column_name + "@" +
+      (problem.objective.at_stop ? std::string("stop") : number(problem.objective.time_s)) +
+      ")/d(parameter)";
   std::string text = "parameter," + d + "\n";
   for (std::size_t j = 0; j < problem.names.size(); ++j) {
     text += problem.names[j] + "," + number(g.gradient[j]) + "\n";
@@ -65,11 +67,11 @@ int run(const po::variables_map& vm) {
   file.write(text);
   file.commit();
   std::cout << problem.nominal.id << ": " << problem.objective.column_name << " = "
-            << number(g.value) << " at t = " << problem.objective.time_s << " s, "
-            << problem.names.size() << " parameter(s) (" << g.integrated << " integrated), "
-            << g.segments << " segment(s), " << g.forward_steps << " forward and "
-            << g.backward_steps << " backward steps, wall time " << g.wall_time_s << " s -> "
-            << path << "\n";
+            << number(g.value) << " at t = " << problem.objective.time_s << " s"
+            << (problem.objective.at_stop ? " (the stop), " : ", ") << problem.names.size()
+            << " parameter(s) (" << g.integrated << " integrated), " << g.segments
+            << " segment(s), " << g.forward_steps << " forward and " << g.backward_steps
+            << " backward steps, wall time " << g.wall_time_s << " s -> " << path << "\n";
   return 0;
 }
 
@@ -82,8 +84,10 @@ int cmd_gradient(const std::vector<std::string>& args) {
       "(SECTION.KEY, MODEL:varID, MODEL:tableID[i;j], MODEL:* for every table point), by the\n"
       "CVODES adjoint; docs/adjoint.md");
   desc.add_options()("help,h", "this text")("case", po::value<std::string>(), "case id or file")(
-      "objective", po::value<std::string>(), "COLUMN@TIME, e.g. altitudeMsl_ft@20")(
-      "params", po::value<std::vector<std::string>>(), "comma-separated parameters (repeatable)")(
+      "objective", po::value<std::string>(),
+      "COLUMN@TIME, e.g. altitudeMsl_ft@20, or COLUMN@stop at the time a [stop] ends the run "
+      "(longitude_deg@stop, time@stop)")("params", po::value<std::vector<std::string>>(),
+                                         "comma-separated parameters (repeatable)")(
       "output,o", po::value<std::string>(), "CSV to write (default out/CASE_gradient.csv)")(
       "units", po::value<std::string>()->default_value("nasa"), "nasa or si (column names)")(
       "hold-trim",
