@@ -32,3 +32,16 @@ def test_gradient_of_a_trimmed_case_retrims_unless_hold_trim():
     retrim = gnomon.gradient(case, "altitudeMsl_m@20", point, units="si")
     assert held["gradient"][0] < -10.0
     assert abs(retrim["gradient"][0]) < 0.1 * abs(held["gradient"][0])
+
+
+def test_gradient_at_a_stop_matches_forward_sensitivities_last_row():
+    # The cannonball climbing through 10 500 ft (about 20.6 s): the objective moves with the
+    # stop time (docs/adjoint.md, "At a stop").
+    case = gnomon.load_case("atmos_09").replace(stop={"when": "altitudeMsl_ft above 10500"})
+    params = ["cannonball_aero:CD", "initial.altitude_ft"]
+    g = gnomon.gradient(case, "longitude_deg@stop", params)
+    s = gnomon.sensitivity(case, params)
+    k = s["columns"].index("longitude_deg")
+    np.testing.assert_allclose(g["gradient"], s["derivatives"][-1, k, :], rtol=1e-6)
+    with pytest.raises(ValueError, match="does not stop"):
+        gnomon.gradient(gnomon.load_case("atmos_09"), "longitude_deg@stop", params)
