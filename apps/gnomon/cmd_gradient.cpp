@@ -94,30 +94,10 @@ int cmd_gradient(const std::vector<std::string>& args) {
       "a trimmed case: DAVE-ML parameters hold the trimmed state and controls (default: the "
       "trim re-solves, as in gnomon sensitivity)");
   add_solver_options(desc);
-  po::variables_map vm;
-  try {
-    vm = parse_command(args, desc, "case");
-  } catch (const po::error& e) {
-    std::cerr << "gnomon gradient: " << e.what() << "\n";
-    return 2;
-  }
-  if (vm.count("help")) {
-    std::cout << desc;
-    return 0;
-  }
-  if (!vm.count("case")) {
-    std::cerr << "gnomon gradient: no CASE given (see gnomon list)\n";
-    return 2;
-  }
-  try {
-    return run(vm);
-  } catch (const solvers::SolverError& e) {
-    std::cerr << "gnomon gradient: " << e.what() << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "gnomon gradient: " << e.what() << "\n";
-    return 2;
-  }
+  int status = 0;
+  const auto parsed = parse_case_command("gradient", args, desc, status);
+  if (!parsed) return status;
+  return report_failures("gradient", [&] { return run(*parsed); });
 }
 
 }  // namespace gnomon::cli
