@@ -53,6 +53,22 @@ void expect_close(const std::vector<std::string>& names, const std::vector<doubl
   }
 }
 
+// Case 17's adjoint gradients by `names` against forward sensitivities, objective by objective,
+// each through at least one vehicle event.
+void expect_case17_matches_forward(const std::vector<std::string>& names,
+                                   const std::vector<std::string>& objectives) {
+  const sensitivity::Problem forward = sensitivity::make_problem(case_path("atmos_17"), {}, names);
+  for (const std::string& objective : objectives) {
+    SCOPED_TRACE(objective);
+    const GradientProblem p =
+        make_problem(case_path("atmos_17"), {}, objective, names, runner::UnitSystem::si, false);
+    const GradientResult g = gradient(p);
+    EXPECT_GE(g.segments, 2u);
+    const std::vector<double> f = forward_at(forward, p.objective.column, p.objective.time_s);
+    expect_close(names, g.gradient, f, 1e-6, 1e-9);
+  }
+}
+
 // Case 2's brick spun about its body x axis only, which points north along the Earth's axis at
 // the equator: torque-free rotation about a principal axis stays one, and the roll relative to
 // NED grows as (p - omega_E) t, so d(roll(T))/d(p0) = T and d(roll(T))/d(roll0) = 1 exactly.
@@ -314,19 +330,10 @@ TEST(AdjointGradient, Case13p1CaseParametersMatchForwardSensitivities) {
 // moves the staging (the scheduled event's time term, carried back to the burnout that
 // scheduled it) and everything after it.
 TEST(AdjointGradient, Case17AcrossBurnoutAndStagingMatchesForwardSensitivities) {
-  const std::vector<std::string> names = {"initial.euler_deg[1]", "initial.velocity_ned_ft_s[1]",
-                                          "vehicle.coast_time_s", "initial.altitude_m"};
-  const sensitivity::Problem forward = sensitivity::make_problem(case_path("atmos_17"), {}, names);
-  for (const std::string objective :
-       {"bodyAngularRateWrtEi_rad_s_Pitch@100", "altitudeMsl_m@190", "trueAirspeed_m_s@190"}) {
-    SCOPED_TRACE(objective);
-    const GradientProblem p =
-        make_problem(case_path("atmos_17"), {}, objective, names, runner::UnitSystem::si, false);
-    const GradientResult g = gradient(p);
-    EXPECT_GE(g.segments, 2u);
-    const std::vector<double> f = forward_at(forward, p.objective.column, p.objective.time_s);
-    expect_close(names, g.gradient, f, 1e-6, 1e-9);
-  }
+  expect_case17_matches_forward(
+      {"initial.euler_deg[1]", "initial.velocity_ned_ft_s[1]", "vehicle.coast_time_s",
+       "initial.altitude_m"},
+      {"bodyAngularRateWrtEi_rad_s_Pitch@100", "altitudeMsl_m@190", "trueAirspeed_m_s@190"});
 }
 
 // DAVE-ML parameters of case 17 across stage-1 burnout (its time moves with the stage-1 thrust
@@ -335,21 +342,11 @@ TEST(AdjointGradient, Case17AcrossBurnoutAndStagingMatchesForwardSensitivities) 
 // and maps read no perturbation (their thresholds and values are taken when the vehicle
 // loads), so the jumps carry no term by these parameters beyond the adjoint's own.
 TEST(AdjointGradient, Case17DmlParametersAcrossEventsMatchForwardSensitivities) {
-  const std::vector<std::string> names = {
-      "twostage_prop:stg1maxThrust",     "twostage_prop:stg1isp",
-      "twostage_aero:CD_table_def[5]",   "twostage_aero:Cm_table_def[1]",
-      "twostage_inertia:stg1burnoutIyy", "twostage_inertia:stg2igniteMass"};
-  const sensitivity::Problem forward = sensitivity::make_problem(case_path("atmos_17"), {}, names);
-  for (const std::string objective :
-       {"altitudeMsl_m@190", "bodyAngularRateWrtEi_rad_s_Pitch@100"}) {
-    SCOPED_TRACE(objective);
-    const GradientProblem p =
-        make_problem(case_path("atmos_17"), {}, objective, names, runner::UnitSystem::si, false);
-    const GradientResult g = gradient(p);
-    EXPECT_GE(g.segments, 2u);
-    const std::vector<double> f = forward_at(forward, p.objective.column, p.objective.time_s);
-    expect_close(names, g.gradient, f, 1e-6, 1e-9);
-  }
+  expect_case17_matches_forward(
+      {"twostage_prop:stg1maxThrust", "twostage_prop:stg1isp", "twostage_aero:CD_table_def[5]",
+       "twostage_aero:Cm_table_def[1]", "twostage_inertia:stg1burnoutIyy",
+       "twostage_inertia:stg2igniteMass"},
+      {"altitudeMsl_m@190", "bodyAngularRateWrtEi_rad_s_Pitch@100"});
 }
 
 // An objective at the stop, where the run ends at tau(p) (case 9's cannonball climbing through

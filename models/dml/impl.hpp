@@ -57,6 +57,10 @@ struct Model::Impl {
 };
 
 namespace detail {
+// The index in the program's data of point `flat` of table `table` (Model::tables()); throws
+// std::out_of_range naming the file past the tables or the table's points.
+std::size_t table_point_index(const Model::Impl& m, std::size_t table, std::size_t flat);
+
 // Reads, checks and compiles one DAVE-ML file; throws LoadError.
 void load_into(Model::Impl& impl, const std::string& path);
 void load_into_from_memory(Model::Impl& impl, std::string_view text, const std::string& name);

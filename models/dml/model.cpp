@@ -44,16 +44,19 @@ std::size_t Model::index(std::string_view var_id) const {
 }
 
 double Model::table_point(std::size_t table, std::size_t flat) const {
-  const auto& tables = impl_->tables;
-  if (table >= tables.size())
-    throw std::out_of_range(impl_->path + ": no table index " + std::to_string(table));
+  return impl_->program.data[detail::table_point_index(*impl_, table, flat)];
+}
+
+std::size_t detail::table_point_index(const Model::Impl& m, std::size_t table, std::size_t flat) {
+  if (table >= m.tables.size())
+    throw std::out_of_range(m.path + ": no table index " + std::to_string(table));
   std::size_t points = 1;
-  for (const std::size_t d : tables[table].dims) points *= d;
+  for (const std::size_t d : m.tables[table].dims) points *= d;
   if (flat >= points) {
-    throw std::out_of_range(impl_->path + ": table '" + tables[table].id + "' has " +
+    throw std::out_of_range(m.path + ": table '" + m.tables[table].id + "' has " +
                             std::to_string(points) + " points, not " + std::to_string(flat + 1));
   }
-  return impl_->program.data[impl_->program.tables[table].data_begin + flat];
+  return m.program.tables[table].data_begin + flat;
 }
 
 bool Model::has(std::string_view var_id) const {

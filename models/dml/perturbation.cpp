@@ -70,16 +70,7 @@ void Perturbation::add_to_variable(std::size_t var, double delta,
 }
 
 void Perturbation::add_to_table_point(std::size_t table, std::size_t flat, double delta) {
-  const auto& tables = impl_->tables;
-  if (table >= tables.size())
-    throw std::out_of_range(impl_->path + ": no table index " + std::to_string(table));
-  std::size_t points = 1;
-  for (const std::size_t d : tables[table].dims) points *= d;
-  if (flat >= points) {
-    throw std::out_of_range(impl_->path + ": table '" + tables[table].id + "' has " +
-                            std::to_string(points) + " points, not " + std::to_string(flat + 1));
-  }
-  data_[impl_->program.tables[table].data_begin + flat] += delta;
+  data_[detail::table_point_index(*impl_, table, flat)] += delta;
 }
 
 void Perturbation::reset() {
