@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include "montecarlo/case_batch.hpp"
@@ -78,11 +79,7 @@ Objective parse_objective(const std::string& text, const simulator::Scenario& sc
     if (o.column == 0 && !o.at_stop) {
       refuse("--objective", text + ": the time column has no gradient (but at a stop: time@stop)");
     }
-    if (o.column >= nasa) {
-      refuse("--objective", text + ": a vehicle column; the adjoint differentiates gnomon run's " +
-                                "NASA columns (altitudeMsl_ft, ...)");
-    }
-    o.to_output = runner::to_output_units(o.column, u);
+    o.to_output = o.column < nasa ? runner::to_output_units(o.column, u) : 1.0;
     return o;
   }
   refuse("--objective",
@@ -128,6 +125,22 @@ std::vector<std::string> expand_names(const models::Vehicle& vehicle,
       for (std::size_t k = 0; k < points; ++k) out.push_back(point_name(model, t, k));
     }
   }
+  return out;
+}
+
+models::Perturbations offset_perturbations(const simulator::Scenario& sc, const DmlParameter& d,
+                                           double offset) {
+  const auto refs = sc.vehicle->dml_models();
+  models::Perturbations out = sc.dml_perturbations;
+  out.resize(refs.size());
+  auto p = out[d.slot] ? std::make_shared<dml::Perturbation>(*out[d.slot])
+                       : std::make_shared<dml::Perturbation>(*refs[d.slot].model);
+  if (d.table_point) {
+    p->add_to_table_point(d.index, d.flat, offset);
+  } else {
+    p->add_to_variable(d.index, offset, *refs[d.slot].start);
+  }
+  out[d.slot] = std::move(p);
   return out;
 }
 

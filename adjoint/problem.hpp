@@ -40,6 +40,11 @@ struct DmlParameter {
   double step = sensitivity::kRelativeStep;
 };
 
+// The scenario's perturbations with `offset` added to DAVE-ML parameter d (in its model's
+// unit), for the differences the adjoint takes by it.
+models::Perturbations offset_perturbations(const simulator::Scenario& sc, const DmlParameter& d,
+                                           double offset);
+
 struct GradientProblem {
   simulator::Scenario nominal;
   Objective objective;

@@ -375,6 +375,7 @@ double ReverseProducts::column(double t, std::span<const double> y, std::size_t 
     std::fill(dc_dy.begin(), dc_dy.end(), 0.0);
     return t;
   }
+  if (c >= cols_.size()) return extra_column(t, y, c, dc_dy, out);
   double value = 0.0;
   for (std::size_t first = 0; first < n_; first += kWindow) {
     const std::size_t width = std::min<std::size_t>(kWindow, n_ - first);
@@ -426,6 +427,48 @@ void ReverseProducts::add_column_parameter_terms(double t, std::span<const doubl
                           t, y, row_b_, ydot_row_);
     out[cp.name] += (row_a_[c] - row_b_[c]) / (2.0 * cp.h);
   }
+}
+
+double ReverseProducts::extra_column(double t, std::span<const double> y, std::size_t c,
+                                     std::span<double> dc_dy, std::span<double> out) {
+  const auto row_at = [&](const models::VehicleRunState& run, std::span<const double> ys) {
+    simulator::output_row(sc_.environment, *sc_.vehicle, run, t, ys, row_a_, ydot_row_);
+    return row_a_[c];
+  };
+  const double value = row_at(run_, y);
+  std::vector<double> ys(y.begin(), y.end());
+  for (std::size_t k = 0; k < n_; ++k) {
+    const double e = 1e-5 * (k < 3 ? 1e4 : std::max(std::abs(y[k]), 1.0));
+    ys[k] = y[k] + e;
+    const double a = row_at(run_, ys);
+    ys[k] = y[k] - e;
+    const double b = row_at(run_, ys);
+    ys[k] = y[k];
+    dc_dy[k] = (a - b) / (2.0 * e);
+  }
+  for (std::size_t i = 0; i < problem_.names.size(); ++i) {
+    if (!problem_.is_dml[i]) continue;
+    const DmlParameter& d = problem_.dml[problem_.where[i]];
+    const auto offset_row = [&](double offset) {
+      models::VehicleRunState r =
+          sc_.vehicle->make_run_state(run_.parameters, offset_perturbations(sc_, d, offset));
+      return row_at(r, y);
+    };
+    out[i] += (offset_row(d.step) - offset_row(-d.step)) / (2.0 * d.step);
+  }
+  for (std::size_t j = 0; j < case_.size(); ++j) {
+    CaseParam& cp = case_[j];
+    if (!cp.rhs_dependent || cp.dml) continue;
+    follow(cp, cp.plus, +1.0, j);
+    follow(cp, cp.minus, -1.0, j);
+    simulator::output_row(cp.plus.scenario->environment, *cp.plus.scenario->vehicle, cp.plus.run, t,
+                          y, row_a_, ydot_row_);
+    const double a = row_a_[c];
+    simulator::output_row(cp.minus.scenario->environment, *cp.minus.scenario->vehicle, cp.minus.run,
+                          t, y, row_b_, ydot_row_);
+    out[cp.name] += (a - row_b_[c]) / (2.0 * cp.h);
+  }
+  return value;
 }
 
 double ReverseProducts::column_rate(double t, std::span<const double> y, std::size_t c) {
@@ -552,16 +595,7 @@ void ReverseProducts::difference_unreached(double t, std::span<const double> y) 
     c.dml = true;
     const auto side = [&](Side& s, double offset) {
       simulator::Scenario built = sc_;
-      built.dml_perturbations.resize(refs.size());
-      const auto& own = built.dml_perturbations[d.slot];
-      auto p =
-          own ? std::make_shared<dml::Perturbation>(*own) : std::make_shared<dml::Perturbation>(m);
-      if (d.table_point) {
-        p->add_to_table_point(d.index, d.flat, offset);
-      } else {
-        p->add_to_variable(d.index, offset, *refs[d.slot].start);
-      }
-      built.dml_perturbations[d.slot] = std::move(p);
+      built.dml_perturbations = offset_perturbations(sc_, d, offset);
       offset_scenarios_.push_back(std::move(built));
       s.scenario = &offset_scenarios_.back();
       s.run = sc_.vehicle->make_run_state(sc_.vehicle_parameters,

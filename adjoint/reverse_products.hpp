@@ -66,7 +66,8 @@ class ReverseProducts {
                    std::span<double> out) {
     return column(t, y, problem_.objective.column, dc_dy, out);
   }
-  // The same for any of gnomon run's NASA columns (the time column: t, no derivatives).
+  // The same for any column of gnomon run (the time column: t, no derivatives; a vehicle's
+  // column by central differences, extra_column).
   double column(double t, std::span<const double> y, std::size_t c, std::span<double> dc_dy,
                 std::span<double> out);
   // d(column c)/dt along the trajectory at (t, y): central differences over t +- e, y +- e f.
@@ -135,6 +136,12 @@ class ReverseProducts {
   // fill cols_ with the seeds' directions) and the differenced case parameters.
   void add_column_parameter_terms(double t, std::span<const double> y, std::size_t c,
                                   std::span<double> out);
+  // A vehicle's column (Vehicle::extra_columns, double only) at (t, y): dc/dy by central
+  // differences component by component (steps 1e-5 of each one's size, the ECEF position's
+  // taken as 1e4 m), its explicit derivative by the DAVE-ML parameters between run states with
+  // their offsets +-step, by case parameters as for every column.
+  double extra_column(double t, std::span<const double> y, std::size_t c, std::span<double> dc_dy,
+                      std::span<double> out);
   void begin_noting();
   void end_noting();
 

@@ -29,24 +29,6 @@ Eigen::Vector3d unknowns(const GradientProblem& p) {
   return {t.pitch_rad, t.controls.at(0), t.controls.at(1)};
 }
 
-// The nominal's perturbations with `offset` added to DAVE-ML parameter d.
-models::Perturbations offset_by(const simulator::Scenario& sc, const DmlParameter& d,
-                                double offset) {
-  const auto refs = sc.vehicle->dml_models();
-  models::Perturbations out = sc.dml_perturbations;
-  out.resize(refs.size());
-  const dml::Model& m = *refs[d.slot].model;
-  auto p = out[d.slot] ? std::make_shared<dml::Perturbation>(*out[d.slot])
-                       : std::make_shared<dml::Perturbation>(m);
-  if (d.table_point) {
-    p->add_to_table_point(d.index, d.flat, offset);
-  } else {
-    p->add_to_variable(d.index, offset, *refs[d.slot].start);
-  }
-  out[d.slot] = std::move(p);
-  return out;
-}
-
 }  // namespace
 
 std::vector<std::uint8_t> read_by_trim(const GradientProblem& problem) {
@@ -142,7 +124,7 @@ void add_trim_term(const GradientProblem& problem, std::span<const double> dj_dz
     const DmlParameter& d = problem.dml[problem.where[j]];
     const auto residual = [&](double offset) {
       return trim::evaluate_level_trim(sc.environment, *sc.vehicle, sc.vehicle_parameters,
-                                       sc.initial, z, offset_by(sc, d, offset))
+                                       sc.initial, z, offset_perturbations(sc, d, offset))
           .residual;
     };
     const Eigen::Vector3d r_p = (residual(d.step) - residual(-d.step)) / (2.0 * d.step);

@@ -349,6 +349,16 @@ TEST(AdjointGradient, Case17DmlParametersAcrossEventsMatchForwardSensitivities) 
       {"altitudeMsl_m@190", "bodyAngularRateWrtEi_rad_s_Pitch@100"});
 }
 
+// The vehicle file's own columns (double only: the adjoint differences them at the objective's
+// time): the mass after stage 2's burn, the stage-2 fuel used while it burns and the thrust then,
+// which the stage-2 thrust constant sets directly (an explicit derivative of 1).
+TEST(AdjointGradient, Case17VehicleColumnsMatchForwardSensitivities) {
+  expect_case17_matches_forward(
+      {"twostage_prop:stg1maxThrust", "twostage_prop:stg2maxThrust",
+       "twostage_inertia:stg2igniteMass", "initial.euler_deg[1]", "vehicle.coast_time_s"},
+      {"mass_kg@190", "stage2_fuel_used_kg@150", "thrust_N@150"});
+}
+
 // An objective at the stop, where the run ends at tau(p) (case 9's cannonball climbing through
 // 10 500 ft, about 20.6 s): the adjoint's terminal condition carries the time's move, against
 // forward sensitivities' last row, which is shifted by it. The stop's own column does not move
