@@ -733,7 +733,7 @@ GradientResult gradient(const GradientProblem& p) {
   const std::vector<double> dj_dz(r.gradient.begin() + static_cast<std::ptrdiff_t>(np),
                                   r.gradient.end());
   r.gradient.resize(np);
-  r.integrated -= std::min(r.integrated, kTrimUnknowns);
+  r.integrated -= std::min(r.integrated, trim_unknowns(p));
   add_trim_term(p, dj_dz, r.gradient);
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;

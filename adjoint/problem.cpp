@@ -185,11 +185,11 @@ GradientProblem make_problem(const std::string& case_path,
       refuse("--params", name + ": a point of an ungridded table; the adjoint takes gridded " +
                              "tables' points");
     }
-    if (trims && !hold_trim && !p.nominal.trim) {
+    if (trims && !hold_trim && !p.nominal.trim && !p.nominal.steady_trim) {
       refuse("--params", name + ": " + p.nominal.id +
-                             " trims for steady flight, and the adjoint differentiates only the "
-                             "level trim by DAVE-ML parameters; --hold-trim differentiates the "
-                             "run from its trimmed start instead (docs/adjoint.md)");
+                             " has a [trim] the adjoint does not differentiate; --hold-trim "
+                             "differentiates the run from its trimmed start instead "
+                             "(docs/adjoint.md)");
     }
     p.retrim = trims && !hold_trim;
     DmlParameter d;

@@ -55,17 +55,15 @@ struct GradientProblem {
   std::vector<std::size_t> where;
   std::vector<DmlParameter> dml;
   sensitivity::Problem case_params;  // its nominal is unused when it has no parameters
-  // The case trims (level trim) and DAVE-ML parameters re-trim: the gradient adds the trim's
-  // term (adjoint/trim.hpp). Off for --hold-trim and for cases without a level trim.
+  // The case trims (level or steady flight) and DAVE-ML parameters re-trim: the gradient adds
+  // the trim's term (adjoint/trim.hpp). Off for --hold-trim and for cases that do not trim.
   bool retrim = false;
 };
 
 // Throws std::invalid_argument with a one-line message naming the option (--objective,
 // --params) for an unknown column, a time outside [0, end], an unknown or non-differentiable
-// parameter, a parameter given twice, and DAVE-ML parameters of a case with a steady-flight
-// trim unless hold_trim (the adjoint differentiates the level trim by them, not that one);
-// runner::CaseError for a bad case file. hold_trim: DAVE-ML parameters of a trimmed case hold
-// the trimmed state and controls.
+// parameter, a parameter given twice; runner::CaseError for a bad case file. hold_trim: DAVE-ML
+// parameters of a trimmed case hold the trimmed state and controls.
 GradientProblem make_problem(const std::string& case_path,
                              const std::vector<runner::Override>& overrides,
                              const std::string& objective, const std::vector<std::string>& params,

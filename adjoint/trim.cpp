@@ -3,7 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <memory>
+#include <functional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -11,34 +11,96 @@
 
 #include "adjoint/reverse_products.hpp"
 #include "models/trim/level_flight.hpp"
+#include "models/trim/steady_flight.hpp"
 
 namespace gnomon::adjoint {
 
 namespace {
 
-const simulator::TrimResult& trim_of(const GradientProblem& p) {
-  if (!p.nominal.trim) {
-    throw std::logic_error("adjoint: the trim's term for " + p.nominal.id +
-                           ", which does not trim");
-  }
-  return *p.nominal.trim;
+// One trim as the term needs it: its unknowns z at the solution, the scenario z' would have
+// built had the trim stopped there, and its residual R(z, p) at z with a run's perturbations.
+struct TrimForm {
+  std::vector<std::string> names;
+  Eigen::VectorXd z;
+  std::function<simulator::Scenario(const Eigen::VectorXd&)> scenario_at;
+  std::function<Eigen::VectorXd(const models::Perturbations&)> residual;
+  std::function<Eigen::MatrixXd()> jacobian;  // R_z at z
+};
+
+TrimForm level_form(const simulator::Scenario& sc) {
+  const simulator::TrimResult& t = *sc.trim;
+  TrimForm f;
+  f.names = {"pitch", t.control_names.at(0), t.control_names.at(1)};
+  f.z = Eigen::Vector3d(t.pitch_rad, t.controls.at(0), t.controls.at(1));
+  // The pitch, the controls and the [trim] result parameters read at x's state.
+  f.scenario_at = [&sc](const Eigen::VectorXd& x) {
+    simulator::Scenario s = sc;
+    s.initial.euler_rad[1] = x[0];
+    s.vehicle_parameters =
+        trim::level_trim_parameters(sc.environment, *sc.vehicle, sc.vehicle_parameters, sc.initial,
+                                    Eigen::Vector3d(x), sc.dml_perturbations);
+    return s;
+  };
+  const Eigen::Vector3d z(f.z);
+  f.residual = [&sc, z](const models::Perturbations& per) {
+    return Eigen::VectorXd(trim::evaluate_level_trim(sc.environment, *sc.vehicle,
+                                                     sc.vehicle_parameters, sc.initial, z, per)
+                               .residual);
+  };
+  f.jacobian = [&sc, z] {
+    return Eigen::MatrixXd(trim::evaluate_level_trim(sc.environment, *sc.vehicle,
+                                                     sc.vehicle_parameters, sc.initial, z,
+                                                     sc.dml_perturbations)
+                               .jacobian);
+  };
+  return f;
 }
 
-Eigen::Vector3d unknowns(const GradientProblem& p) {
-  const simulator::TrimResult& t = trim_of(p);
-  return {t.pitch_rad, t.controls.at(0), t.controls.at(1)};
+TrimForm steady_form(const simulator::Scenario& sc) {
+  const simulator::Scenario::SteadyTrim& t = *sc.steady_trim;
+  TrimForm f;
+  f.names = t.unknown_names;
+  f.z = Eigen::Map<const Eigen::VectorXd>(t.unknowns.data(),
+                                          static_cast<Eigen::Index>(t.unknowns.size()));
+  f.scenario_at = [&sc, &t](const Eigen::VectorXd& x) {
+    const trim::SteadyFlightPoint p =
+        trim::evaluate_steady_flight(sc.environment, *sc.vehicle, t.setup, x, sc.dml_perturbations);
+    simulator::Scenario s = sc;
+    s.initial = p.initial;
+    s.vehicle_parameters = p.parameters;
+    return s;
+  };
+  const Eigen::VectorXd z = f.z;
+  f.residual = [&sc, &t, z](const models::Perturbations& per) {
+    return trim::evaluate_steady_flight(sc.environment, *sc.vehicle, t.setup, z, per).residual;
+  };
+  f.jacobian = [&sc, &t, z] {
+    return trim::steady_flight_jacobian(sc.environment, *sc.vehicle, t.setup, z,
+                                        sc.dml_perturbations);
+  };
+  return f;
+}
+
+TrimForm form_of(const GradientProblem& p) {
+  if (p.nominal.trim) return level_form(p.nominal);
+  if (p.nominal.steady_trim) return steady_form(p.nominal);
+  throw std::logic_error("adjoint: the trim's term for " + p.nominal.id + ", which does not trim");
 }
 
 }  // namespace
+
+std::size_t trim_unknowns(const GradientProblem& problem) {
+  return static_cast<std::size_t>(form_of(problem).z.size());
+}
 
 std::vector<std::uint8_t> read_by_trim(const GradientProblem& problem) {
   const simulator::Scenario& sc = problem.nominal;
   dml::AdjointTap tap;
   const std::vector<std::vector<std::uint8_t>> seeded = tap_seeds(problem);
   const models::Perturbations tapped = tapped_perturbations(sc, seeded, tap);
+  const TrimForm form = form_of(problem);
   tap.recording = true;
-  trim::evaluate_level_trim(sc.environment, *sc.vehicle, sc.vehicle_parameters, sc.initial,
-                            unknowns(problem), tapped);
+  form.residual(tapped);
   tap.recording = false;
   // (slot, table) looked up at all, and (slot, table, point) touched.
   std::set<std::pair<std::uint32_t, std::uint32_t>> looked_up;
@@ -69,65 +131,57 @@ std::vector<std::uint8_t> read_by_trim(const GradientProblem& problem) {
 GradientProblem with_trim_unknowns(const GradientProblem& problem) {
   GradientProblem ext = problem;
   const simulator::Scenario& sc = problem.nominal;
-  const simulator::TrimResult& t = trim_of(problem);
-  const Eigen::Vector3d z = unknowns(problem);
+  const TrimForm form = form_of(problem);
   sensitivity::Problem& cp = ext.case_params;
   if (cp.parameters.empty()) cp.nominal = sc;
-  const std::string names[kTrimUnknowns] = {"trim:pitch", "trim:" + t.control_names.at(0),
-                                            "trim:" + t.control_names.at(1)};
-  // The scenario the trim would have built had it stopped at x: the pitch, the controls and
-  // the [trim] result parameters read at x's state.
-  const auto at = [&](const Eigen::Vector3d& x) {
-    simulator::Scenario s = sc;
-    s.initial.euler_rad[1] = x[0];
-    s.vehicle_parameters = trim::level_trim_parameters(
-        sc.environment, *sc.vehicle, sc.vehicle_parameters, sc.initial, x, sc.dml_perturbations);
-    return s;
-  };
-  for (std::size_t i = 0; i < kTrimUnknowns; ++i) {
-    const auto k = static_cast<Eigen::Index>(i);
+  for (Eigen::Index k = 0; k < form.z.size(); ++k) {
     sensitivity::Parameter par;
-    par.name = names[i];
-    par.nominal = z[k];
-    par.scale = std::max(std::abs(z[k]), 1.0);
+    par.name = "trim:" + form.names[static_cast<std::size_t>(k)];
+    par.nominal = form.z[k];
+    par.scale = std::max(std::abs(form.z[k]), 1.0);
     par.step = sensitivity::kRelativeStep * par.scale;
     // The unknowns reach the right-hand side through the run parameters only (the controls,
     // the result parameters), which the adjoint's products difference.
     par.initial_only = true;
-    Eigen::Vector3d plus = z, minus = z;
+    Eigen::VectorXd plus = form.z, minus = form.z;
     plus[k] += par.step;
     minus[k] -= par.step;
     ext.names.push_back(par.name);
     ext.is_dml.push_back(false);
     ext.where.push_back(cp.parameters.size());
     cp.parameters.push_back(par);
-    cp.perturbed.push_back({at(plus), at(minus)});
+    cp.perturbed.push_back({form.scenario_at(plus), form.scenario_at(minus)});
   }
   return ext;
 }
 
 void add_trim_term(const GradientProblem& problem, std::span<const double> dj_dz,
                    std::span<double> grad) {
-  if (dj_dz.size() != kTrimUnknowns) throw std::logic_error("adjoint: dJ/dz of 3 unknowns");
   const simulator::Scenario& sc = problem.nominal;
-  const Eigen::Vector3d z = unknowns(problem);
-  const trim::TrimEvaluation e = trim::evaluate_level_trim(
-      sc.environment, *sc.vehicle, sc.vehicle_parameters, sc.initial, z, sc.dml_perturbations);
-  const Eigen::FullPivLU<Eigen::Matrix3d> lu(e.jacobian.transpose());
-  if (!lu.isInvertible()) {
+  const TrimForm form = form_of(problem);
+  const auto k = form.z.size();
+  if (static_cast<Eigen::Index>(dj_dz.size()) != k) {
+    throw std::logic_error("adjoint: dJ/dz of " + std::to_string(k) + " unknowns");
+  }
+  // v = R_z (R_z^T R_z)^-1 dJ/dz = Q R^-T dJ/dz with R_z = QR (R_z^-T dJ/dz when square).
+  const Eigen::MatrixXd rz = form.jacobian();
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(rz);
+  const Eigen::MatrixXd r = qr.matrixQR().topRows(k).triangularView<Eigen::Upper>();
+  if ((r.diagonal().array().abs() <= 1e-12 * r.diagonal().cwiseAbs().maxCoeff()).any()) {
     throw std::runtime_error(sc.id + ": the trim's Jacobian is singular at its solution");
   }
-  const Eigen::Vector3d v = lu.solve(Eigen::Vector3d(dj_dz[0], dj_dz[1], dj_dz[2]));
+  const Eigen::VectorXd w = r.transpose().triangularView<Eigen::Lower>().solve(
+      Eigen::Map<const Eigen::VectorXd>(dj_dz.data(), k));
+  Eigen::VectorXd padded = Eigen::VectorXd::Zero(rz.rows());
+  padded.head(k) = w;
+  const Eigen::VectorXd v = qr.householderQ() * padded;
   const std::vector<std::uint8_t> read = read_by_trim(problem);
   for (std::size_t j = 0; j < problem.names.size() && j < grad.size(); ++j) {
     if (!read[j]) continue;
     const DmlParameter& d = problem.dml[problem.where[j]];
-    const auto residual = [&](double offset) {
-      return trim::evaluate_level_trim(sc.environment, *sc.vehicle, sc.vehicle_parameters,
-                                       sc.initial, z, offset_perturbations(sc, d, offset))
-          .residual;
-    };
-    const Eigen::Vector3d r_p = (residual(d.step) - residual(-d.step)) / (2.0 * d.step);
+    const Eigen::VectorXd r_p = (form.residual(offset_perturbations(sc, d, d.step)) -
+                                 form.residual(offset_perturbations(sc, d, -d.step))) /
+                                (2.0 * d.step);
     grad[j] -= v.dot(r_p);
   }
 }

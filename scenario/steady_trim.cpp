@@ -73,6 +73,7 @@ trim::SteadyFlightTrim trim_steady(const simulator::Scenario& sc, const SteadyTr
 void apply_steady_trim(const trim::SteadyFlightTrim& t, simulator::Scenario& sc) {
   sc.initial = t.initial;
   sc.vehicle_parameters = t.parameters;
+  sc.steady_trim = simulator::Scenario::SteadyTrim{t.setup, t.unknown_names, t.unknowns};
 }
 
 }  // namespace gnomon::runner

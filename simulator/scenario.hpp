@@ -11,6 +11,7 @@
 #include "models/eom/initial_state.hpp"
 #include "models/eom/rigid_body.hpp"
 #include "models/trim/level_flight.hpp"
+#include "models/trim/steady_flight.hpp"
 #include "models/vehicles/vehicle.hpp"
 #include "solvers/integrator.hpp"
 
@@ -60,7 +61,14 @@ struct Scenario {
   solvers::IntegratorOptions solver;
   std::vector<CommandEvent> time_events;
   std::vector<StopCondition> stops;
-  std::optional<TrimResult> trim;  // set when the scenario was trimmed
+  std::optional<TrimResult> trim;  // set when the scenario was trimmed (level flight)
+  // Set when a steady-flight [trim] built it: what it solved and its unknowns at the solution.
+  struct SteadyTrim {
+    trim::SteadyFlightSetup setup;
+    std::vector<std::string> unknown_names;
+    std::vector<double> unknowns;
+  };
+  std::optional<SteadyTrim> steady_trim;
   std::vector<std::string> notes;  // warnings met while building, printed with the summary
 };
 

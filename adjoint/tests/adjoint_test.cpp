@@ -16,6 +16,7 @@
 #include "scenario/case_file.hpp"
 #include "scenario/dml_parameters.hpp"
 #include "sensitivity/run.hpp"
+#include "sensitivity/tests/fd_check.hpp"
 #include "simulator/output_columns.hpp"
 
 namespace gnomon::adjoint {
@@ -260,6 +261,58 @@ TEST(AdjointGradient, Case13p1RetrimmedMatchesForwardSensitivities) {
   }
 }
 
+// The Navion's gliding turn, trimmed for steady flight (seven unknowns: attitude, bank, the
+// three controls, the airspeed), re-trimmed by its aerodynamic constants: the adjoint's trim
+// term (R_z by the trim's own differences) against Richardson-extrapolated central differences
+// of whole re-trimmed runs (offsets 1e-4 and 2e-4, trims to 1e-13, runs at rtol = atol =
+// 1e-13). Forward sensitivities are not the reference here: they difference trims at the
+// offset 1e-5, and the trim's conditioning makes that noisy (the roll at 30 s by Clda: 2.7e-5
+// off, where the adjoint is within 4e-7 of these differences; docs/adjoint.md). The term is
+// most of the gradient at these parameters: the gradient with the trim held misses by far more.
+TEST(AdjointGradient, SteadyTurnRetrimmedMatchesWholeRunDifferences) {
+  const std::vector<std::string> names = {
+      "navion_aero:CLalpha", "navion_aero:Cmalpha", "navion_aero:Clbeta", "navion_aero:Cnr",
+      "navion_aero:CDref",   "navion_aero:Cmde",    "navion_aero:Clda"};
+  const std::vector<runner::Override> set = {{"trim.tolerance", "1e-13"}};
+  const std::string path = case_path("navion_turn");
+  const auto tight = [](simulator::Scenario sc) {
+    return sensitivity::testing::tight(std::move(sc), 1e-13);
+  };
+  std::vector<sensitivity::testing::FdRuns> runs;
+  for (const std::string& name : names) {
+    runs.push_back(sensitivity::testing::fd_runs(path, set, {name, 1e-4}, tight, 1.0));
+  }
+  for (const auto& [objective, row] :
+       std::vector<std::pair<std::string, std::size_t>>{{"altitudeMsl_m@60", 600},
+                                                        {"eulerAngle_rad_Roll@30", 300},
+                                                        {"trueAirspeed_m_s@60", 600}}) {
+    SCOPED_TRACE(objective);
+    const GradientProblem p =
+        make_problem(path, set, objective, names, runner::UnitSystem::si, false);
+    ASSERT_TRUE(p.retrim);
+    ASSERT_EQ(trim_unknowns(p), 7u);
+    const std::vector<double> g = gradient(p).gradient;
+    std::vector<double> fd;
+    for (const auto& r : runs) {
+      ASSERT_NEAR(r.plus.at(row)[0], p.objective.time_s, 1e-9);
+      const std::size_t c = p.objective.column;
+      const double d1 = (r.plus[row][c] - r.minus[row][c]) / 2e-4;
+      const double d2 = (r.plus2[row][c] - r.minus2[row][c]) / 4e-4;
+      fd.push_back((4.0 * d1 - d2) / 3.0);
+    }
+    expect_close(names, g, fd, 1e-6, 1e-9);
+    const GradientProblem held =
+        make_problem(path, set, objective, names, runner::UnitSystem::si, true);
+    const std::vector<double> g_held = gradient(held).gradient;
+    double largest = 0.0, scale = 0.0;
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      largest = std::max(largest, std::abs(g[k] - g_held[k]));
+      scale = std::max(scale, std::abs(fd[k]));
+    }
+    EXPECT_GT(largest, 1e-3 * scale);
+  }
+}
+
 // read_by_trim against the residual itself: every F16_aero point whose offset moves the level
 // trim's residual at case 13.1's solution is among those it names, and it names few of the 744
 // (the trim point reads 2 or 4 points of each table), so add_trim_term's differences of the
@@ -420,8 +473,11 @@ TEST(AdjointProblem, RefusesBadInput) {
   refused("altitudeMsl_ft@1", {"initial.altitude_ft", "initial.altitude_ft"}, "given twice");
   refused("altitudeMsl_ft@stop", {"initial.altitude_ft"}, "does not stop");
   refused("time@3", {"initial.altitude_ft"}, "time@stop");
-  // The level trim (case 13.1) re-trims; a steady-flight trim (the Navion's turn) does not.
+  // The level trim (case 13.1) and the steady-flight trim (the Navion's turn) re-trim.
   EXPECT_TRUE(make_problem(case_path("atmos_13p1"), {}, "altitudeMsl_ft@1", {"F16_aero:cm"},
+                           runner::UnitSystem::nasa, false)
+                  .retrim);
+  EXPECT_TRUE(make_problem(case_path("navion_turn"), {}, "altitudeMsl_ft@1", {"navion_aero:sref"},
                            runner::UnitSystem::nasa, false)
                   .retrim);
   EXPECT_FALSE(make_problem(case_path("atmos_13p1"), {}, "altitudeMsl_ft@1", {"F16_aero:cm"},

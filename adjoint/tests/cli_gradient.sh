@@ -11,8 +11,6 @@ expect_fail 2 '^gnomon gradient: --params .*frob' -- \
   gradient atmos_09 --objective altitudeMsl_ft@1 --params initial.frob_ft
 expect_fail 2 '^gnomon gradient: --params cannonball_aero:nope: .*no variable .nope.' -- \
   gradient atmos_09 --objective altitudeMsl_ft@1 --params cannonball_aero:nope
-expect_fail 2 '^gnomon gradient: --params navion_aero:sref: navion_turn trims for steady flight, and the adjoint differentiates only the level trim.*--hold-trim' -- \
-  gradient navion_turn --objective altitudeMsl_m@1 --params navion_aero:sref
 expect_fail 2 '^gnomon gradient: --objective: give COLUMN@TIME$' -- \
   gradient atmos_09 --params initial.altitude_ft
 expect_fail 2 '^gnomon gradient: --objective longitude_deg@stop: the run of atmos_09 does not stop' -- \

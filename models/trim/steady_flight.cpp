@@ -154,6 +154,18 @@ struct Problem {
   }
 };
 
+// The problem a solved trim describes (SteadyFlightSetup), to evaluate it again.
+Problem problem_of(const eom::Environment& env, const models::Vehicle& vehicle,
+                   const SteadyFlightSetup& setup, const models::Perturbations& perturbations) {
+  return {env,
+          vehicle,
+          setup.parameters,
+          setup.flight,
+          setup.controls,
+          perturbations,
+          make_layout(setup.flight, setup.controls)};
+}
+
 std::string fmt(const char* f, double a, double b = 0.0) {
   char buf[200];
   std::snprintf(buf, sizeof buf, f, a, b);
@@ -287,9 +299,25 @@ SteadyFlightTrim trim_steady_flight(const eom::Environment& env, const models::V
     p = std::move(pn);
   }
   SteadyFlightTrim t;
+  t.setup = {flight, controls, std::vector<double>(parameters.begin(), parameters.end())};
   t.iterations = it;
   fill_report(pr, x, p, t);
   return t;
+}
+
+SteadyFlightPoint evaluate_steady_flight(const eom::Environment& env,
+                                         const models::Vehicle& vehicle,
+                                         const SteadyFlightSetup& setup, const Eigen::VectorXd& x,
+                                         const models::Perturbations& perturbations) {
+  const Problem pr = problem_of(env, vehicle, setup, perturbations);
+  return {pr.initial(x), pr.run_parameters(x), pr.evaluate(x).residual};
+}
+
+Eigen::MatrixXd steady_flight_jacobian(const eom::Environment& env, const models::Vehicle& vehicle,
+                                       const SteadyFlightSetup& setup, const Eigen::VectorXd& x,
+                                       const models::Perturbations& perturbations) {
+  const Problem pr = problem_of(env, vehicle, setup, perturbations);
+  return pr.jacobian(x, static_cast<Eigen::Index>(equation_names(setup.flight).size()));
 }
 
 }  // namespace gnomon::trim

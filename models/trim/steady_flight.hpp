@@ -15,6 +15,7 @@
 // state and the run parameters, which carry no derivatives), so an overdetermined set that a
 // symmetric vehicle satisfies exactly (a glider's lateral equations with no lateral controls)
 // converges too; a residual that stays above the tolerance is a TrimError naming its equation.
+#include <Eigen/Core>
 #include <span>
 #include <string>
 #include <vector>
@@ -57,7 +58,17 @@ struct SteadyFlightOptions {
   bool operator==(const SteadyFlightOptions&) const = default;
 };
 
+// What a steady trim solved, enough to evaluate it again at other unknowns (the adjoint's
+// derivative of the trim, docs/adjoint.md): the flight asked for, the controls it moved and
+// the run parameters it started from.
+struct SteadyFlightSetup {
+  SteadyFlight flight;
+  std::vector<TrimControl> controls;
+  std::vector<double> parameters;
+};
+
 struct SteadyFlightTrim {
+  SteadyFlightSetup setup;
   eom::InitialCondition initial;   // the trimmed state a run starts from
   std::vector<double> parameters;  // the run parameters with the trimmed controls
   // The unknowns and the equations, in the solver's order, with their SI values.
@@ -73,6 +84,22 @@ struct SteadyFlightTrim {
   Vec3<double> aero_force_body_N = Vec3<double>::Zero();
   Vec3<double> propulsive_force_body_N = Vec3<double>::Zero();
 };
+
+// The trim's equations at unknowns x (SteadyFlightTrim::unknowns' order) with `perturbations`,
+// and the state and run parameters x gives; the Jacobian by x is the solver's own (central
+// differences, steps 1e-6 max(|x_k|, 1)).
+struct SteadyFlightPoint {
+  eom::InitialCondition initial;
+  std::vector<double> parameters;
+  Eigen::VectorXd residual;
+};
+SteadyFlightPoint evaluate_steady_flight(const eom::Environment& env,
+                                         const models::Vehicle& vehicle,
+                                         const SteadyFlightSetup& setup, const Eigen::VectorXd& x,
+                                         const models::Perturbations& perturbations = {});
+Eigen::MatrixXd steady_flight_jacobian(const eom::Environment& env, const models::Vehicle& vehicle,
+                                       const SteadyFlightSetup& setup, const Eigen::VectorXd& x,
+                                       const models::Perturbations& perturbations = {});
 
 // Throws TrimError (one line) when no trim exists: a control at its limit that is still needed,
 // a singular Jacobian, more unknowns than equations, or a residual it cannot zero.

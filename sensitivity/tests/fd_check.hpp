@@ -102,10 +102,10 @@ inline std::string vector_of(const std::string& column) {
 
 inline FdRuns fd_runs(const std::string& path, const std::vector<runner::Override>& base,
                       const FdParam& p, const ScenarioFinish& finish, double first_row_step_ratio) {
-  const Problem one = make_problem(path, base, {p.name}, finish, 1.0);
-  // The step at relative step 1 is the parameter's scale (sensitivity::difference_step: a
-  // DAVE-ML offset's is the value it offsets).
-  const double scale = one.parameters[0].step;
+  const Problem one = make_problem(path, base, {p.name}, finish);
+  // The relative steps are of the parameter's scale (a DAVE-ML offset's is the value it
+  // offsets).
+  const double scale = one.parameters[0].scale;
   const auto at = [&](double step) {
     return make_problem(path, base, {p.name}, finish, step / scale);
   };
