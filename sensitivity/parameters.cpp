@@ -1,9 +1,11 @@
 #include "sensitivity/parameters.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "models/trim/steady_flight.hpp"
 #include "montecarlo/case_batch.hpp"
 #include "montecarlo/dispersion.hpp"
 #include "scenario/case_file.hpp"
@@ -59,6 +61,35 @@ montecarlo::DispersionSpec resolve_one(const std::string& case_path,
   }
 }
 
+// A DAVE-ML offset of a case trimmed for steady flight: the two scenarios re-trimmed at p +- h
+// difference trims, whose last Newton step's residual, divided by h, makes their steady flight
+// drift apart in time (the Navion's bank at 30 s by Clda: 2.7e-5 off, docs/sensitivity.md).
+// Their state and run parameters are taken instead from the trim's tangent,
+// z* +- h dz/dp with dz/dp = -(R_z^T R_z)^-1 R_z^T R_p at the nominal solution z* (R_p the
+// residual's central difference between the two offsets, exact for a residual linear in them),
+// which the central difference of the scenarios then gives exactly.
+void on_trim_tangent(const simulator::Scenario& nominal, double h, PerturbedScenarios& ps) {
+  const simulator::Scenario::SteadyTrim& t = *nominal.steady_trim;
+  const Eigen::VectorXd z = Eigen::Map<const Eigen::VectorXd>(
+      t.unknowns.data(), static_cast<Eigen::Index>(t.unknowns.size()));
+  const auto residual = [&](const simulator::Scenario& s) {
+    return trim::evaluate_steady_flight(nominal.environment, *nominal.vehicle, t.setup, z,
+                                        s.dml_perturbations)
+        .residual;
+  };
+  const Eigen::VectorXd r_p = (residual(ps.plus) - residual(ps.minus)) / (2.0 * h);
+  const Eigen::MatrixXd r_z = trim::steady_flight_jacobian(nominal.environment, *nominal.vehicle,
+                                                           t.setup, z, nominal.dml_perturbations);
+  const Eigen::VectorXd dz = -r_z.colPivHouseholderQr().solve(r_p);
+  for (const double sign : {1.0, -1.0}) {
+    simulator::Scenario& s = sign > 0.0 ? ps.plus : ps.minus;
+    const trim::SteadyFlightPoint at = trim::evaluate_steady_flight(
+        nominal.environment, *nominal.vehicle, t.setup, z + sign * h * dz, s.dml_perturbations);
+    s.initial = at.initial;
+    s.vehicle_parameters = at.parameters;
+  }
+}
+
 }  // namespace
 
 Problem make_problem(const std::string& case_path, const std::vector<runner::Override>& base,
@@ -94,6 +125,9 @@ Problem make_problem(const std::string& case_path, const std::vector<runner::Ove
       }
     };
     PerturbedScenarios ps{build(par.nominal + par.step), build(par.nominal - par.step)};
+    if (p.nominal.steady_trim && runner::is_dml_parameter(name)) {
+      on_trim_tangent(p.nominal, par.step, ps);
+    }
     if (ps.plus.time_events.size() != p.nominal.time_events.size() ||
         ps.minus.time_events.size() != p.nominal.time_events.size()) {
       refuse(name, "changes which events the case has");

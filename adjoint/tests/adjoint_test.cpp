@@ -265,10 +265,10 @@ TEST(AdjointGradient, Case13p1RetrimmedMatchesForwardSensitivities) {
 // three controls, the airspeed), re-trimmed by its aerodynamic constants: the adjoint's trim
 // term (R_z by the trim's own differences) against Richardson-extrapolated central differences
 // of whole re-trimmed runs (offsets 1e-4 and 2e-4, trims to 1e-13, runs at rtol = atol =
-// 1e-13). Forward sensitivities are not the reference here: they difference trims at the
-// offset 1e-5, and the trim's conditioning makes that noisy (the roll at 30 s by Clda: 2.7e-5
-// off, where the adjoint is within 4e-7 of these differences; docs/adjoint.md). The term is
-// most of the gradient at these parameters: the gradient with the trim held misses by far more.
+// 1e-13), and forward sensitivities against the same (until their perturbed scenarios were
+// put on the trim's tangent they differenced re-trims, and the bank at 30 s by Clda was 2.7e-5
+// off). The term is most of the gradient at these parameters: the gradient with the trim held
+// misses by far more.
 TEST(AdjointGradient, SteadyTurnRetrimmedMatchesWholeRunDifferences) {
   const std::vector<std::string> names = {
       "navion_aero:CLalpha", "navion_aero:Cmalpha", "navion_aero:Clbeta", "navion_aero:Cnr",
@@ -278,6 +278,7 @@ TEST(AdjointGradient, SteadyTurnRetrimmedMatchesWholeRunDifferences) {
   const auto tight = [](simulator::Scenario sc) {
     return sensitivity::testing::tight(std::move(sc), 1e-13);
   };
+  const sensitivity::Problem forward = sensitivity::make_problem(path, set, names);
   std::vector<sensitivity::testing::FdRuns> runs;
   for (const std::string& name : names) {
     runs.push_back(sensitivity::testing::fd_runs(path, set, {name, 1e-4}, tight, 1.0));
@@ -301,6 +302,10 @@ TEST(AdjointGradient, SteadyTurnRetrimmedMatchesWholeRunDifferences) {
       fd.push_back((4.0 * d1 - d2) / 3.0);
     }
     expect_close(names, g, fd, 1e-6, 1e-9);
+    // Forward sensitivities, their perturbed scenarios on the trim's tangent (sensitivity/
+    // parameters.cpp), the same.
+    expect_close(names, forward_at(forward, p.objective.column, p.objective.time_s), fd, 1e-6,
+                 1e-9);
     const GradientProblem held =
         make_problem(path, set, objective, names, runner::UnitSystem::si, true);
     const std::vector<double> g_held = gradient(held).gradient;
