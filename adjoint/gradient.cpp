@@ -24,6 +24,7 @@
 #include "adjoint/reverse_products.hpp"
 #include "adjoint/trim.hpp"
 #include "models/eom/rigid_body.hpp"
+#include "sensitivity/parameters.hpp"
 #include "simulator/run.hpp"
 #include "solvers/sundials_common.hpp"
 
@@ -338,11 +339,6 @@ struct Segment {
   std::vector<double> y_minus, parameters_minus;
 };
 
-// The step of the differences along the trajectory in dg/dt (as forward sensitivities take it).
-double trajectory_step(double t) {
-  return 1e-4 * std::max(1.0, std::abs(t));
-}
-
 // The vehicle's map h of one event at (t, x-, the run parameters before it), differenced:
 // along(d, e) = (h(x + e d) - h(x - e d)) / 2e on the vehicle's states.
 class MapDifferences {
@@ -404,7 +400,7 @@ class MapDifferences {
 // g_x f- + g_t of a state event at (t, xv), along the trajectory's vehicle part fv.
 double event_function_rate(const models::VehicleEvent& ev, double t, std::span<const double> xv,
                            std::span<const double> fv) {
-  const double e = trajectory_step(t);
+  const double e = sensitivity::trajectory_step(t);
   std::vector<double> a(xv.size()), b(xv.size());
   for (std::size_t k = 0; k < xv.size(); ++k) {
     a[k] = xv[k] + e * fv[k];
@@ -733,7 +729,7 @@ GradientResult gradient(const GradientProblem& p) {
   const std::vector<double> dj_dz(r.gradient.begin() + static_cast<std::ptrdiff_t>(np),
                                   r.gradient.end());
   r.gradient.resize(np);
-  r.integrated -= std::min(r.integrated, trim_unknowns(p));
+  r.integrated -= std::min(r.integrated, dj_dz.size());
   add_trim_term(p, dj_dz, r.gradient);
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;

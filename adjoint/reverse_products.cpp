@@ -7,6 +7,7 @@
 
 #include "models/eom/system.hpp"
 #include "sensitivity/initial_tangent.hpp"
+#include "sensitivity/parameters.hpp"
 #include "simulator/output_columns.hpp"
 #include "simulator/run.hpp"
 
@@ -416,9 +417,14 @@ void ReverseProducts::add_column_parameter_terms(double t, std::span<const doubl
       w0 += window;
     } while (w0 < tap_.seeds.size());
   }
+  add_case_column_terms(t, y, c, true, out);
+}
+
+void ReverseProducts::add_case_column_terms(double t, std::span<const double> y, std::size_t c,
+                                            bool with_dml, std::span<double> out) {
   for (std::size_t j = 0; j < case_.size(); ++j) {
     CaseParam& cp = case_[j];
-    if (!cp.rhs_dependent) continue;
+    if (!cp.rhs_dependent || (cp.dml && !with_dml)) continue;
     follow(cp, cp.plus, +1.0, j);
     follow(cp, cp.minus, -1.0, j);
     simulator::output_row(cp.plus.scenario->environment, *cp.plus.scenario->vehicle, cp.plus.run, t,
@@ -456,24 +462,14 @@ double ReverseProducts::extra_column(double t, std::span<const double> y, std::s
     };
     out[i] += (offset_row(d.step) - offset_row(-d.step)) / (2.0 * d.step);
   }
-  for (std::size_t j = 0; j < case_.size(); ++j) {
-    CaseParam& cp = case_[j];
-    if (!cp.rhs_dependent || cp.dml) continue;
-    follow(cp, cp.plus, +1.0, j);
-    follow(cp, cp.minus, -1.0, j);
-    simulator::output_row(cp.plus.scenario->environment, *cp.plus.scenario->vehicle, cp.plus.run, t,
-                          y, row_a_, ydot_row_);
-    const double a = row_a_[c];
-    simulator::output_row(cp.minus.scenario->environment, *cp.minus.scenario->vehicle, cp.minus.run,
-                          t, y, row_b_, ydot_row_);
-    out[cp.name] += (a - row_b_[c]) / (2.0 * cp.h);
-  }
+  // The differenced DAVE-ML parameters are among those above.
+  add_case_column_terms(t, y, c, false, out);
   return value;
 }
 
 double ReverseProducts::column_rate(double t, std::span<const double> y, std::size_t c) {
   if (c == 0) return 1.0;
-  const double e = 1e-4 * std::max(1.0, std::abs(t));
+  const double e = sensitivity::trajectory_step(t);
   eom::derivatives<double>(sc_.environment, *sc_.vehicle, run_, t, y, fa_, snap_);
   std::vector<double> ya(n_), yb(n_);
   for (std::size_t k = 0; k < n_; ++k) {

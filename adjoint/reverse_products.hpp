@@ -136,6 +136,10 @@ class ReverseProducts {
   // fill cols_ with the seeds' directions) and the differenced case parameters.
   void add_column_parameter_terms(double t, std::span<const double> y, std::size_t c,
                                   std::span<double> out);
+  // += column c's derivative by the differenced case parameters (with_dml: the differenced
+  // DAVE-ML ones too), between their perturbed run states.
+  void add_case_column_terms(double t, std::span<const double> y, std::size_t c, bool with_dml,
+                             std::span<double> out);
   // A vehicle's column (Vehicle::extra_columns, double only) at (t, y): dc/dy by central
   // differences component by component (steps 1e-5 of each one's size, the ECEF position's
   // taken as 1e4 m), its explicit derivative by the DAVE-ML parameters between run states with

@@ -11,7 +11,7 @@
 
 #include "adjoint/reverse_products.hpp"
 #include "models/trim/level_flight.hpp"
-#include "models/trim/steady_flight.hpp"
+#include "scenario/steady_trim.hpp"
 
 namespace gnomon::adjoint {
 
@@ -57,27 +57,16 @@ TrimForm level_form(const simulator::Scenario& sc) {
 }
 
 TrimForm steady_form(const simulator::Scenario& sc) {
-  const simulator::Scenario::SteadyTrim& t = *sc.steady_trim;
   TrimForm f;
-  f.names = t.unknown_names;
-  f.z = Eigen::Map<const Eigen::VectorXd>(t.unknowns.data(),
-                                          static_cast<Eigen::Index>(t.unknowns.size()));
-  f.scenario_at = [&sc, &t](const Eigen::VectorXd& x) {
-    const trim::SteadyFlightPoint p =
-        trim::evaluate_steady_flight(sc.environment, *sc.vehicle, t.setup, x, sc.dml_perturbations);
+  f.names = sc.steady_trim->unknown_names;
+  f.z = runner::steady_unknowns(sc);
+  f.scenario_at = [&sc](const Eigen::VectorXd& x) {
     simulator::Scenario s = sc;
-    s.initial = p.initial;
-    s.vehicle_parameters = p.parameters;
+    runner::set_steady_unknowns(s, x);
     return s;
   };
-  const Eigen::VectorXd z = f.z;
-  f.residual = [&sc, &t, z](const models::Perturbations& per) {
-    return trim::evaluate_steady_flight(sc.environment, *sc.vehicle, t.setup, z, per).residual;
-  };
-  f.jacobian = [&sc, &t, z] {
-    return trim::steady_flight_jacobian(sc.environment, *sc.vehicle, t.setup, z,
-                                        sc.dml_perturbations);
-  };
+  f.residual = [&sc](const models::Perturbations& per) { return runner::steady_residual(sc, per); };
+  f.jacobian = [&sc] { return runner::steady_jacobian(sc); };
   return f;
 }
 

@@ -76,4 +76,28 @@ void apply_steady_trim(const trim::SteadyFlightTrim& t, simulator::Scenario& sc)
   sc.steady_trim = simulator::Scenario::SteadyTrim{t.setup, t.unknown_names, t.unknowns};
 }
 
+Eigen::VectorXd steady_unknowns(const simulator::Scenario& sc) {
+  const std::vector<double>& u = sc.steady_trim.value().unknowns;
+  return Eigen::Map<const Eigen::VectorXd>(u.data(), static_cast<Eigen::Index>(u.size()));
+}
+
+Eigen::VectorXd steady_residual(const simulator::Scenario& sc,
+                                const models::Perturbations& perturbations) {
+  return trim::evaluate_steady_flight(sc.environment, *sc.vehicle, sc.steady_trim.value().setup,
+                                      steady_unknowns(sc), perturbations)
+      .residual;
+}
+
+Eigen::MatrixXd steady_jacobian(const simulator::Scenario& sc) {
+  return trim::steady_flight_jacobian(sc.environment, *sc.vehicle, sc.steady_trim.value().setup,
+                                      steady_unknowns(sc), sc.dml_perturbations);
+}
+
+void set_steady_unknowns(simulator::Scenario& sc, const Eigen::VectorXd& x) {
+  const trim::SteadyFlightPoint p = trim::evaluate_steady_flight(
+      sc.environment, *sc.vehicle, sc.steady_trim.value().setup, x, sc.dml_perturbations);
+  sc.initial = p.initial;
+  sc.vehicle_parameters = p.parameters;
+}
+
 }  // namespace gnomon::runner

@@ -1,6 +1,7 @@
 #pragma once
 // A case's [trim] for a vehicle-file vehicle (docs/trim-general.md): what to trim for, read
 // from the case file, and the trim run against the scenario the case builds.
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,5 +36,15 @@ trim::SteadyFlightTrim trim_steady(const simulator::Scenario& sc, const SteadyTr
 
 // The scenario starts from the trim: its state and its controls.
 void apply_steady_trim(const trim::SteadyFlightTrim& t, simulator::Scenario& sc);
+
+// For a scenario a steady trim built (Scenario::steady_trim): its unknowns at the solution; the
+// trim's residual there with `perturbations` (trim::evaluate_steady_flight), and its Jacobian
+// with the scenario's own; and the state and run parameters the trim gives at other unknowns
+// x, not solved again, set in `sc` (the derivatives of the trim, forward and adjoint).
+Eigen::VectorXd steady_unknowns(const simulator::Scenario& sc);
+Eigen::VectorXd steady_residual(const simulator::Scenario& sc,
+                                const models::Perturbations& perturbations);
+Eigen::MatrixXd steady_jacobian(const simulator::Scenario& sc);
+void set_steady_unknowns(simulator::Scenario& sc, const Eigen::VectorXd& x);
 
 }  // namespace gnomon::runner

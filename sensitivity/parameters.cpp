@@ -69,25 +69,13 @@ montecarlo::DispersionSpec resolve_one(const std::string& case_path,
 // residual's central difference between the two offsets, exact for a residual linear in them),
 // which the central difference of the scenarios then gives exactly.
 void on_trim_tangent(const simulator::Scenario& nominal, double h, PerturbedScenarios& ps) {
-  const simulator::Scenario::SteadyTrim& t = *nominal.steady_trim;
-  const Eigen::VectorXd z = Eigen::Map<const Eigen::VectorXd>(
-      t.unknowns.data(), static_cast<Eigen::Index>(t.unknowns.size()));
-  const auto residual = [&](const simulator::Scenario& s) {
-    return trim::evaluate_steady_flight(nominal.environment, *nominal.vehicle, t.setup, z,
-                                        s.dml_perturbations)
-        .residual;
-  };
-  const Eigen::VectorXd r_p = (residual(ps.plus) - residual(ps.minus)) / (2.0 * h);
-  const Eigen::MatrixXd r_z = trim::steady_flight_jacobian(nominal.environment, *nominal.vehicle,
-                                                           t.setup, z, nominal.dml_perturbations);
-  const Eigen::VectorXd dz = -r_z.colPivHouseholderQr().solve(r_p);
-  for (const double sign : {1.0, -1.0}) {
-    simulator::Scenario& s = sign > 0.0 ? ps.plus : ps.minus;
-    const trim::SteadyFlightPoint at = trim::evaluate_steady_flight(
-        nominal.environment, *nominal.vehicle, t.setup, z + sign * h * dz, s.dml_perturbations);
-    s.initial = at.initial;
-    s.vehicle_parameters = at.parameters;
-  }
+  const Eigen::VectorXd r_p = (runner::steady_residual(nominal, ps.plus.dml_perturbations) -
+                               runner::steady_residual(nominal, ps.minus.dml_perturbations)) /
+                              (2.0 * h);
+  const Eigen::VectorXd dz = -runner::steady_jacobian(nominal).colPivHouseholderQr().solve(r_p);
+  const Eigen::VectorXd z = runner::steady_unknowns(nominal);
+  runner::set_steady_unknowns(ps.plus, z + h * dz);
+  runner::set_steady_unknowns(ps.minus, z - h * dz);
 }
 
 }  // namespace

@@ -33,6 +33,13 @@ struct Parameter {
 // The relative step: h = relative_step * max(|nominal|, 1) (docs/sensitivity.md).
 inline constexpr double kRelativeStep = 1e-5;
 
+// The step of the central differences along the trajectory (an event or stop time's
+// derivative, dg/dt along f): 1e-4 s moves a vehicle at 100 m/s by 1 cm, far above the
+// position's rounding in ECEF (1e-9 m) and short enough that the O(e^2) error stays near 1e-8.
+inline double trajectory_step(double t) {
+  return 1e-4 * std::max(1.0, std::abs(t));
+}
+
 // The step of a parameter whose differences move a value of size `scale_value`: relative_step
 // max(|scale_value|, 1). For a DAVE-ML offset (nominal 0) scale_value is the value it offsets
 // (runner::offset_base_value): 1e-5 N on a 1.7e7 N thrust is 2 700 units in the last place of

@@ -10,17 +10,6 @@
 
 namespace gnomon::sensitivity {
 
-namespace {
-
-// The step of the central differences along the trajectory (the event-time derivative's
-// denominator, dg/dt along f): 1e-4 s moves a vehicle at 100 m/s by 1 cm, far above the
-// position's rounding in ECEF (1e-9 m) and short enough that the O(e^2) error stays near 1e-8.
-double trajectory_step(double t) {
-  return 1e-4 * std::max(1.0, std::abs(t));
-}
-
-}  // namespace
-
 Tangent::Tangent(const Problem& problem, const models::VehicleRunState& run)
     : sc_(problem.nominal),
       run_(run),
