@@ -282,7 +282,7 @@ std::vector<VehicleEventAt> check_events(const GradientProblem& p) {
                                 ": the case has turbulence, whose sampled noise the adjoint "
                                 "does not differentiate");
   }
-  const std::vector<models::VehicleEvent> events = sc.vehicle->vehicle_events();
+  const std::vector<models::VehicleEvent> events = sc.vehicle->vehicle_events(sc.dml_perturbations);
   if (events.empty() && sc.stops.empty()) return {};
   simulator::Scenario to_t = sc;
   to_t.end_time_s = p.objective.time_s;
@@ -520,7 +520,7 @@ class AdjointPass {
         breaks_(breaks_before(p.nominal, check_events(p), p.objective.time_s)),
         products_(p),
         run_(products_.run()),
-        vehicle_maps_(p.nominal.vehicle->vehicle_events()),
+        vehicle_maps_(p.nominal.vehicle->vehicle_events(p.nominal.dml_perturbations)),
         integrate_all_(integrate_all) {
     user_.products = &products_;
   }

@@ -135,7 +135,7 @@ ReverseProducts::ReverseProducts(const GradientProblem& problem)
     const auto side = [](Side& s, const simulator::Scenario& built) {
       s.scenario = &built;
       s.run = built.vehicle->make_run_state(built.vehicle_parameters, built.dml_perturbations);
-      s.events = built.vehicle->vehicle_events();
+      s.events = built.vehicle->vehicle_events(built.dml_perturbations);
     };
     side(c.plus, ps.plus);
     side(c.minus, ps.minus);
@@ -156,6 +156,7 @@ ReverseProducts::ReverseProducts(const GradientProblem& problem)
     dparam_.push_back(std::move(dp));
     case_.push_back(std::move(c));
   }
+  find_event_params();
   read_.assign(problem.names.size(), 0);
   ya_.resize(n_);
   yd_.resize(n_);
@@ -164,6 +165,42 @@ ReverseProducts::ReverseProducts(const GradientProblem& problem)
   fb_.resize(n_);
   row_a_.resize(simulator::num_output_columns(vehicle));
   row_b_.resize(row_a_.size());
+}
+
+void ReverseProducts::find_event_params() {
+  const std::vector<models::VehicleEvent> nominal =
+      sc_.vehicle->vehicle_events(sc_.dml_perturbations);
+  if (nominal.empty()) return;
+  const std::vector<double> x0 = sc_.vehicle->initial_vehicle_states();
+  for (std::size_t i = 0; i < problem_.names.size(); ++i) {
+    if (!problem_.is_dml[i]) continue;
+    const DmlParameter& d = problem_.dml[problem_.where[i]];
+    EventParam e;
+    e.name = i;
+    e.h = d.step;
+    e.plus = sc_.vehicle->vehicle_events(offset_perturbations(sc_, d, d.step));
+    e.minus = sc_.vehicle->vehicle_events(offset_perturbations(sc_, d, -d.step));
+    bool moves = false;
+    for (std::size_t k = 0; k < nominal.size(); ++k) {
+      if (e.plus[k].values_si == nominal[k].values_si &&
+          e.minus[k].values_si == nominal[k].values_si) {
+        continue;
+      }
+      moves = true;
+      // What a set run parameter does afterwards would need its derivative carried through
+      // the right-hand side, as case parameters' are; not done for DAVE-ML ones.
+      std::vector<double> xa = x0, xb = x0, pa = sc_.vehicle_parameters, pb = pa;
+      e.plus[k].apply(0.0, xa, pa);
+      e.minus[k].apply(0.0, xb, pb);
+      if (pa != pb) {
+        throw std::invalid_argument("--params " + problem_.names[i] +
+                                    ": moves the value the event " + nominal[k].name +
+                                    " sets a run parameter to, which the adjoint does not "
+                                    "differentiate (docs/adjoint.md); gnomon sensitivity does");
+      }
+    }
+    if (moves) event_dml_.push_back(std::move(e));
+  }
 }
 
 void ReverseProducts::begin_noting() {
@@ -567,6 +604,21 @@ ReverseProducts::EventTerms ReverseProducts::event_terms(
     if (plus.g && minus.g) out.g_p[c.name] = (plus.g(t, xv) - minus.g(t, xv)) / (2.0 * c.h);
     out.d_delay[c.name] = (plus.then_delay_s - minus.then_delay_s) / (2.0 * c.h);
   }
+  for (const EventParam& e : event_dml_) {
+    const models::VehicleEvent& plus = e.plus[i];
+    const models::VehicleEvent& minus = e.minus[i];
+    xa.assign(xv.begin(), xv.end());
+    xb.assign(xv.begin(), xv.end());
+    pa.assign(params.begin(), params.end());
+    pb.assign(params.begin(), params.end());
+    plus.apply(t, xa, pa);
+    minus.apply(t, xb, pb);
+    double g = 0.0;
+    for (std::size_t k = 0; k < lv.size(); ++k) g += lv[k] * (xa[k] - xb[k]);
+    out.lambda_hp[e.name] += g / (2.0 * e.h);
+    if (plus.g && minus.g) out.g_p[e.name] += (plus.g(t, xv) - minus.g(t, xv)) / (2.0 * e.h);
+    out.d_delay[e.name] += (plus.then_delay_s - minus.then_delay_s) / (2.0 * e.h);
+  }
   return out;
 }
 
@@ -583,7 +635,9 @@ void ReverseProducts::difference_unreached(double t, std::span<const double> y) 
     const dml::Model& m = *refs[d.slot].model;
     const std::size_t var = d.table_point ? m.index(m.tables()[d.index].output) : d.index;
     if (seen[d.slot][var]) continue;
-    // Its seeds stay (the tap records nothing for it) and it joins the differenced ones.
+    // Its seeds stay (the tap records nothing for it) and it joins the differenced ones, whose
+    // event terms come from their own scenarios' events.
+    std::erase_if(event_dml_, [i](const EventParam& e) { return e.name == i; });
     CaseParam c;
     c.name = i;
     c.h = d.step;
@@ -596,7 +650,7 @@ void ReverseProducts::difference_unreached(double t, std::span<const double> y) 
       s.scenario = &offset_scenarios_.back();
       s.run = sc_.vehicle->make_run_state(sc_.vehicle_parameters,
                                           offset_scenarios_.back().dml_perturbations);
-      s.events = sc_.vehicle->vehicle_events();
+      s.events = sc_.vehicle->vehicle_events(offset_scenarios_.back().dml_perturbations);
     };
     side(c.plus, c.h);
     side(c.minus, -c.h);

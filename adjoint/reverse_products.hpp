@@ -114,6 +114,15 @@ class ReverseProducts {
                    std::span<const double> params, const std::vector<double>& dparam,
                    std::vector<double>& xa, std::vector<double>& xb, std::vector<double>& pa,
                    std::vector<double>& pb) const;
+  // A DAVE-ML parameter the tap reaches whose offset also moves a vehicle event's threshold,
+  // delay or set state value (a fuel capacity): its event terms, between the events built
+  // with the offset +-h.
+  struct EventParam {
+    std::size_t name = 0;
+    double h = 0.0;
+    std::vector<models::VehicleEvent> plus, minus;
+  };
+  void find_event_params();
   struct CaseParam {
     std::size_t name = 0;
     double h = 0.0;
@@ -161,6 +170,7 @@ class ReverseProducts {
   std::vector<std::vector<std::vector<std::int32_t>>> point_param_;  // by slot, table, point
   models::VehicleRunState run_;
   std::vector<CaseParam> case_;
+  std::vector<EventParam> event_dml_;
   std::deque<simulator::Scenario> offset_scenarios_;  // of the differenced DAVE-ML parameters
   std::vector<std::vector<double>> dparam_;           // by case parameter
 

@@ -84,8 +84,14 @@ double offset_base_value(const models::Vehicle& vehicle, const DmlTarget& target
   if (target.kind == DmlTarget::Kind::table_point) {
     return ref.model->table_point(target.index, target.flat);
   }
-  if (ref.start && target.index < ref.start->size()) return (*ref.start)[target.index];
-  return ref.model->variables().at(target.index).initial_value;
+  const dml::VariableInfo& info = ref.model->variables().at(target.index);
+  if (!ref.start || target.index >= ref.start->size()) return info.initial_value;
+  if (info.is_input) return (*ref.start)[target.index];
+  // A calculated variable (a fuel capacity as ignition minus burnout mass): the offset adds to
+  // what the model computes, here from its start values.
+  std::vector<double> values = *ref.start;
+  ref.model->evaluate(values);
+  return values[target.index];
 }
 
 DmlTarget find_dml_parameter(const models::Vehicle& vehicle, const std::string& name) {
@@ -136,6 +142,25 @@ DmlTarget find_dml_parameter(const models::Vehicle& vehicle, const std::string& 
     }
   }
   return target;
+}
+
+models::Perturbations with_offset(const models::Vehicle& vehicle, const models::Perturbations& base,
+                                  const DmlTarget& target, double offset) {
+  const auto refs = vehicle.dml_models();
+  models::Perturbations out = base;
+  out.resize(refs.size());
+  const auto& was = out.at(target.slot);
+  auto p = was ? std::make_shared<dml::Perturbation>(*was)
+               : std::make_shared<dml::Perturbation>(*refs[target.slot].model);
+  if (target.kind == DmlTarget::Kind::table_point) {
+    p->add_to_table_point(target.index, target.flat, offset);
+  } else if (target.kind == DmlTarget::Kind::variable) {
+    p->add_to_variable(target.index, offset, *refs[target.slot].start);
+  } else {
+    throw std::invalid_argument("an uncertain parameter takes a sample, not an offset");
+  }
+  out[target.slot] = std::move(p);
+  return out;
 }
 
 models::Perturbations make_perturbations(const models::Vehicle& vehicle,

@@ -37,10 +37,17 @@ bool is_dml_parameter(const std::string& name);
 DmlTarget find_dml_parameter(const models::Vehicle& vehicle, const std::string& name);
 
 // The value an offset of `target` (a variable or a table point) adds to, as the vehicle loads
-// it: the variable's start value (its initialValue with the vehicle's overrides), the table
-// point's value. The differences of a DAVE-ML parameter take their step relative to it
-// (sensitivity::dml_step): an offset's own nominal is 0.
+// it: the variable's start value (its initialValue with the vehicle's overrides) or, for one
+// the model calculates, its value evaluated from the start values; the table point's value. The
+// differences of a DAVE-ML parameter take their step relative to it (sensitivity::dml_step): an
+// offset's own nominal is 0.
 double offset_base_value(const models::Vehicle& vehicle, const DmlTarget& target);
+
+// `base` (a scenario's perturbations, by slot) with `offset` added to the variable or table
+// point `target`, in its model's unit: that slot's perturbation copied (or made) and offset,
+// the others shared.
+models::Perturbations with_offset(const models::Vehicle& vehicle, const models::Perturbations& base,
+                                  const DmlTarget& target, double offset);
 
 // The run's perturbations, one per model slot that has a setting (null for the others).
 // Uncertain samples are set before offsets. Throws std::invalid_argument as find_dml_parameter.

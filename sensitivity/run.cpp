@@ -14,7 +14,7 @@ SensitivitySummary run(const Problem& problem, const SensitivitySink& sink) {
       vehicle.make_run_state(sc.vehicle_parameters, sc.dml_perturbations);
   const std::vector<double> y0 = simulator::initial_state(sc);
   Tangent tangent(problem, state);
-  state.parameter_tangents = &tangent.parameter_tangents();
+  tangent.attach(state);
   const simulator::SensitivityRun sens = tangent.make_run(y0);
   const std::size_t columns = simulator::num_output_columns(vehicle);
   std::vector<double> row(columns), d_row(columns * problem.parameters.size()), ydot;

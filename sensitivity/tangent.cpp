@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "models/eom/system.hpp"
+#include "scenario/dml_parameters.hpp"
 #include "sensitivity/initial_tangent.hpp"
 #include "simulator/output_columns.hpp"
 
@@ -19,7 +20,7 @@ Tangent::Tangent(const Problem& problem, const models::VehicleRunState& run)
   n_ = eom::state_size(sc_.environment, vehicle);
   nv_ = vehicle.num_vehicle_states();
   columns_ = simulator::num_output_columns(vehicle);
-  events_ = vehicle.vehicle_events();
+  events_ = vehicle.vehicle_events(sc_.dml_perturbations);
   num_vehicle_state_events_ = static_cast<std::size_t>(
       std::count_if(events_.begin(), events_.end(), [](const auto& e) { return bool(e.g); }));
   const std::size_t slots = sc_.vehicle_parameters.size();
@@ -32,7 +33,7 @@ Tangent::Tangent(const Problem& problem, const models::VehicleRunState& run)
     const auto side = [](Side& s, const simulator::Scenario& sc) {
       s.scenario = &sc;
       s.run = sc.vehicle->make_run_state(sc.vehicle_parameters, sc.dml_perturbations);
-      s.events = sc.vehicle->vehicle_events();
+      s.events = sc.vehicle->vehicle_events(sc.dml_perturbations);
     };
     side(p.plus, ps.plus);
     side(p.minus, ps.minus);
@@ -52,6 +53,7 @@ Tangent::Tangent(const Problem& problem, const models::VehicleRunState& run)
     p.rhs_dependent = !problem.parameters[j].initial_only || any;
     p.by_ad = problem.parameters[j].through_parameters;
   }
+  seed_dml_offsets(problem);
   ptan_.d.assign(slots * static_cast<std::size_t>(kMaxDerivatives), 0.0);
   row_run_ = vehicle.make_run_state(sc_.vehicle_parameters, sc_.dml_perturbations);
   ya_.resize(n_);
@@ -66,6 +68,59 @@ Tangent::Tangent(const Problem& problem, const models::VehicleRunState& run)
   cols_ad_.resize(runner::nasa_columns().size());
   s_last_.resize(n_ * params_.size());
   s_row_.resize(n_ * params_.size());
+}
+
+void Tangent::seed_dml_offsets(const Problem& problem) {
+  const auto refs = sc_.vehicle->dml_models();
+  forward_.resize(refs.size());
+  for (std::size_t j = 0; j < params_.size(); ++j) {
+    const std::string& name = problem.parameters[j].name;
+    if (!runner::is_dml_parameter(name) || params_[j].by_ad) continue;
+    const runner::DmlTarget target = runner::find_dml_parameter(*sc_.vehicle, name);
+    if (target.kind == runner::DmlTarget::Kind::uncertain || refs[target.slot].evaluated_once) {
+      continue;
+    }
+    const dml::Model& m = *refs[target.slot].model;
+    dml::ForwardSeeds& f = forward_[target.slot];
+    f.seeded.resize(m.variables().size(), 0);
+    dml::ForwardSeeds::Seed seed;
+    seed.direction = static_cast<std::uint32_t>(j);
+    if (target.kind == runner::DmlTarget::Kind::table_point) {
+      seed.table = static_cast<std::uint32_t>(target.index);
+      seed.flat = static_cast<std::uint32_t>(target.flat);
+      seed.var = static_cast<std::uint32_t>(m.index(m.tables()[target.index].output));
+    } else {
+      seed.var = static_cast<std::uint32_t>(target.index);
+    }
+    f.seeded[seed.var] = 1;
+    f.seeds.push_back(seed);
+    params_[j].seeded = true;
+  }
+  seeded_perturbations_ = sc_.dml_perturbations;
+  seeded_perturbations_.resize(refs.size());
+  for (std::size_t slot = 0; slot < refs.size(); ++slot) {
+    if (forward_[slot].seeds.empty()) continue;
+    const auto& p = seeded_perturbations_[slot];
+    auto copy = p ? std::make_shared<dml::Perturbation>(*p)
+                  : std::make_shared<dml::Perturbation>(*refs[slot].model);
+    copy->set_forward_seeds(&forward_[slot]);
+    seeded_perturbations_[slot] = std::move(copy);
+  }
+}
+
+void Tangent::attach(models::VehicleRunState& run) const {
+  run.parameter_tangents = &ptan_;
+  const bool any = std::any_of(forward_.begin(), forward_.end(),
+                               [](const dml::ForwardSeeds& f) { return !f.seeds.empty(); });
+  if (any) run.perturbations = seeded_perturbations_;
+}
+
+void Tangent::forward_seeds(std::size_t first, std::size_t width, bool active) {
+  for (dml::ForwardSeeds& f : forward_) {
+    f.first = static_cast<std::uint32_t>(first);
+    f.width = static_cast<std::uint32_t>(width);
+    f.active = active && !f.seeds.empty();
+  }
 }
 
 simulator::SensitivityRun Tangent::make_run(std::span<const double> y0) {
@@ -110,7 +165,9 @@ int Tangent::rhs(double t, std::span<const double> y, std::span<const double* co
   for (std::size_t first = 0; first < np; first += kMaxDerivatives) {
     const std::size_t width = std::min<std::size_t>(kMaxDerivatives, np - first);
     seed_state(y, first, width, [&](std::size_t jj, std::size_t k) { return s[first + jj][k]; });
+    forward_seeds(first, width, true);
     eom::derivatives<AD>(sc_.environment, *sc_.vehicle, run_, t, ya_, yd_, snap_ad_);
+    forward_seeds(first, width, false);
     ptan_.width = 0;
     for (std::size_t k = 0; k < n_; ++k) {
       const auto& d = yd_[k].derivatives();
@@ -177,7 +234,9 @@ void Tangent::row_tangent(double t, std::span<const double> y, std::span<const d
     const std::size_t width = std::min<std::size_t>(kMaxDerivatives, np - first);
     seed_state(y, first, width,
                [&](std::size_t jj, std::size_t k) { return s[(first + jj) * n_ + k]; });
+    forward_seeds(first, width, true);
     eom::derivatives<AD>(sc_.environment, *sc_.vehicle, run_, t, ya_, yd_, snap_ad_);
+    forward_seeds(first, width, false);
     ptan_.width = 0;
     runner::fill_nasa_columns<AD>(t, snap_ad_, cols_ad_);
     for (std::size_t c = 0; c < nasa; ++c) {
@@ -191,10 +250,12 @@ void Tangent::row_tangent(double t, std::span<const double> y, std::span<const d
     Param& p = params_[j];
     const std::span<const double> sj = s.subspan(j * n_, n_);
     if (columns_ > nasa) extra_tangent(t, y, sj, p, drow.subspan(j * columns_, columns_));
-    if (!p.rhs_by_differences()) continue;
+    // A seeded offset's AD pass gave the NASA columns their explicit derivative; the
+    // vehicle's own columns are double-only.
+    if (!p.rhs_by_differences() && !(p.seeded && columns_ > nasa)) continue;
     row_side(p, p.plus, +1.0, t, y, row_a_);
     row_side(p, p.minus, -1.0, t, y, row_b_);
-    for (std::size_t c = 0; c < columns_; ++c) {
+    for (std::size_t c = p.seeded ? nasa : 0; c < columns_; ++c) {
       drow[j * columns_ + c] += (row_a_[c] - row_b_[c]) / (2.0 * p.h);
     }
   }

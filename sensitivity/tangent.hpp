@@ -36,6 +36,10 @@ class Tangent {
   // The run's parameter tangents, which the run state of the nominal run must point to
   // (VehicleRunState::parameter_tangents): set during this class's own AD passes only.
   const models::ParameterTangents& parameter_tangents() const { return ptan_; }
+  // Points the nominal run's state at this class's parameter tangents and at perturbations
+  // holding its DAVE-ML offsets' forward seeds (dml::ForwardSeeds; the same models and offsets,
+  // so its double evaluations are unchanged). Call once, before the run.
+  void attach(models::VehicleRunState& run) const;
 
   // The event times' derivatives so far, d(tau)/dp_j, by event name (last firing).
   const std::map<std::string, std::vector<double>>& event_time_derivatives() const {
@@ -54,7 +58,7 @@ class Tangent {
     for (std::size_t k = 0; k < slots; ++k) {
       for (std::size_t jj = 0; jj < width; ++jj) {
         const Param& p = params_[first + jj];
-        ptan_.d[k * width + jj] = p.by_ad ? p.dparam[k] : 0.0;
+        ptan_.d[k * width + jj] = p.by_ad || p.seeded ? p.dparam[k] : 0.0;
       }
     }
     ptan_.width = width;
@@ -81,7 +85,10 @@ class Tangent {
     // [event] key): df/dp is the AD pass's, seeded with dparam. Otherwise (the vehicle or the
     // environment rebuilt, a DAVE-ML offset) it is a difference between the perturbed scenarios.
     bool by_ad = false;
-    bool rhs_by_differences() const { return rhs_dependent && !by_ad; }
+    // A DAVE-ML offset of a model the right-hand side evaluates: df/dp by AD, through its
+    // forward seed (dml::ForwardSeeds), the vehicle's own columns by differences.
+    bool seeded = false;
+    bool rhs_by_differences() const { return rhs_dependent && !by_ad && !seeded; }
     Side plus, minus;
     std::vector<double> dparam;  // d(run parameters)/dp
     double dtau_row = 0.0;       // d(t)/dp of the last row (nonzero at a stop)
@@ -140,6 +147,13 @@ class Tangent {
   // Work space, sized once.
   std::vector<AD> ya_, yd_, cols_ad_;
   models::ParameterTangents ptan_;
+  // By model slot; the perturbations the nominal run's state is given (attach) point into it,
+  // so its size is fixed in the constructor.
+  std::vector<dml::ForwardSeeds> forward_;
+  models::Perturbations seeded_perturbations_;
+  void seed_dml_offsets(const Problem& problem);
+  // The forward seeds on for an AD pass over parameters [first, first + width), off after.
+  void forward_seeds(std::size_t first, std::size_t width, bool active);
   models::VehicleRunState row_run_;  // the extras' differences along s_j and dparam_j
   eom::Snapshot<AD> snap_ad_;
   eom::Snapshot<double> snap_;

@@ -83,10 +83,10 @@ struct VehicleEventHandlers {
 
 void add_vehicle_events(events::RunLoop& loop, const models::Vehicle& vehicle,
                         models::VehicleRunState& run) {
-  const VehicleEventHandlers handlers{
-      &loop, &run,
-      std::make_shared<const std::vector<models::VehicleEvent>>(vehicle.vehicle_events()),
-      vehicle.num_vehicle_states()};
+  const VehicleEventHandlers handlers{&loop, &run,
+                                      std::make_shared<const std::vector<models::VehicleEvent>>(
+                                          vehicle.vehicle_events(run.perturbations)),
+                                      vehicle.num_vehicle_states()};
   const std::size_t nv = handlers.nv;
   for (std::size_t i = 0; i < handlers.all->size(); ++i) {
     const auto& ev = (*handlers.all)[i];

@@ -123,7 +123,12 @@ sensitivity::Problem held_trim_problem(const simulator::Scenario& nominal,
 // the altitude at t = 12 s of case 13.1 as bundled, and, with a 0.5 ft altitude step that
 // saturates no control (the bundled 100 ft step holds the elevator at its limit for a few
 // tenths of a second, a kink neither method differentiates), the pitch rate at 12 s and the
-// altitude at 20 s. Every objective lies after the step's command event.
+// altitude at 20 s. Every objective lies after the step's command event. The pitch rate by
+// Cm0_table_def[1;3] is resolved by neither method below 2e-6 of itself: at the case's
+// tolerances (rtol 1e-12, atol 1e-10) and at rtol = atol = 1e-12 and 1e-13 the adjoint
+// gives 1.59413116, 1.59412970 and 1.59413089e-4, forward sensitivities 1.59412938, 1.59413023
+// and 1.59413259e-4 (2026-12-17), so that objective is held to 3e-6, the others to 1e-6
+// (docs/adjoint.md, Checks).
 TEST(AdjointGradient, Case13p1TablePointsMatchForwardSensitivities) {
   GradientProblem all = make_problem(case_path("atmos_13p1"), {}, "altitudeMsl_m@12",
                                      {"F16_aero:*"}, runner::UnitSystem::si, true);
@@ -156,7 +161,8 @@ TEST(AdjointGradient, Case13p1TablePointsMatchForwardSensitivities) {
     const GradientResult g = gradient(p);
     const sensitivity::Problem forward = held_trim_problem(p.nominal, names);
     const std::vector<double> f = forward_at(forward, p.objective.column, p.objective.time_s);
-    expect_close(names, g.gradient, f, 1e-6, 1e-9);
+    const bool pitch_rate = objective.starts_with("bodyAngularRate");
+    expect_close(names, g.gradient, f, pitch_rate ? 3e-6 : 1e-6, 1e-9);
     if (!set.empty()) continue;
     // The sample's components are the full gradient's: the other points change nothing.
     std::vector<double> from_all;
@@ -403,7 +409,7 @@ TEST(AdjointGradient, Case17DmlParametersAcrossEventsMatchForwardSensitivities) 
   expect_case17_matches_forward(
       {"twostage_prop:stg1maxThrust", "twostage_prop:stg1isp", "twostage_aero:CD_table_def[5]",
        "twostage_aero:Cm_table_def[1]", "twostage_inertia:stg1burnoutIyy",
-       "twostage_inertia:stg2igniteMass"},
+       "twostage_inertia:stg2igniteMass", "twostage_inertia:stg1maxFuel"},
       {"altitudeMsl_m@190", "bodyAngularRateWrtEi_rad_s_Pitch@100"});
 }
 

@@ -510,7 +510,39 @@ struct Perturbed {
   AdjointTap* tap = nullptr;
   const std::vector<std::uint8_t>* tap_seeded = nullptr;
   std::uint32_t tap_owner = 0;
+  const ForwardSeeds* forward = nullptr;  // null unless active
 };
+
+// The interpolation weight of point `flat` at table `table`'s lookup with the current values.
+template <class T>
+double point_weight(const Program& p, const std::vector<T>& values, std::uint32_t table,
+                    std::uint32_t flat) {
+  const detail::Table& t = p.tables[table];
+  const detail::Axis* axes = p.axes.data() + t.axis_begin;
+  double x[32];
+  for (std::uint32_t a = 0; a < t.axis_count; ++a) x[a] = value_of(values[axes[a].var]);
+  std::uint32_t points[64];
+  double w[64];
+  const std::uint32_t count = detail::gridded_point_weights(p, t, x, points, w, 64);
+  double sum = 0.0;
+  for (std::uint32_t k = 0; k < count; ++k) sum += points[k] == flat ? w[k] : 0.0;
+  return sum;
+}
+
+// The forward seeds of variable `var` (an AD value), `table` its lookup's table or kNone.
+void forward_seed(const Program& p, const std::vector<AD>& values, std::uint32_t var,
+                  std::uint32_t table, AD& out, const ForwardSeeds& f) {
+  for (const ForwardSeeds::Seed& s : f.seeds) {
+    if (s.var != var || s.direction < f.first || s.direction - f.first >= f.width) continue;
+    const auto d = static_cast<Eigen::Index>(s.direction - f.first);
+    if (d >= out.derivatives().size()) continue;
+    if (s.table == 0xffffffffu) {
+      out.derivatives()[d] += 1.0;
+    } else if (table == s.table) {
+      out.derivatives()[d] += point_weight(p, values, table, s.flat);
+    }
+  }
+}
 
 // The tap's seed of variable `var` (AD only): recorded, with the points of its table lookup,
 // and given its direction when it falls in the tap's window.
@@ -567,6 +599,23 @@ void perturb(T& v, const UncertainParameter& param, double sample, const Ctx<T>&
   }
 }
 
+// What a perturbation does to a step's result where an offset goes (before its min/max): the
+// uncertain parameter's sample, the offset, the tap's and the forward seeds.
+template <class T>
+void perturb_step(const Program& p, const Step& st, const std::vector<T>& values, T& out,
+                  const Ctx<T>& ctx, const Perturbed& pert) {
+  const std::uint32_t k = (*pert.var_parameter)[st.target];
+  if (k != detail::kNone) perturb(out, (*pert.parameters)[k], pert.samples[k], ctx);
+  if (pert.step_offsets) out += pert.step_offsets[st.target];
+  const std::uint32_t table = st.kind == StepKind::kTable ? st.begin : detail::kNone;
+  if (pert.tap && (*pert.tap_seeded)[st.target]) tap_seed(p, values, st.target, table, out, pert);
+  if constexpr (!kIsDouble<T>) {
+    if (pert.forward && pert.forward->seeded[st.target]) {
+      forward_seed(p, values, st.target, table, out, *pert.forward);
+    }
+  }
+}
+
 template <class T, bool kPerturbed>
 void run_steps(const Program& p, std::vector<T>& values, T* stack, const Ctx<T>& ctx,
                const Perturbed& pert) {
@@ -581,17 +630,23 @@ void run_steps(const Program& p, std::vector<T>& values, T* stack, const Ctx<T>&
       out = lookup(p, p.tables[st.begin], data, values, &cache);
     }
     if constexpr (kPerturbed) {
-      const std::uint32_t k = (*pert.var_parameter)[st.target];
-      if (k != detail::kNone && st.kind != StepKind::kLimit) {
-        perturb(out, (*pert.parameters)[k], pert.samples[k], ctx);
-      }
-      if (pert.step_offsets && st.kind != StepKind::kLimit) out += pert.step_offsets[st.target];
-      if (pert.tap && st.kind != StepKind::kLimit && (*pert.tap_seeded)[st.target]) {
-        tap_seed(p, values, st.target, st.kind == StepKind::kTable ? st.begin : detail::kNone, out,
-                 pert);
-      }
+      if (st.kind != StepKind::kLimit) perturb_step(p, st, values, out, ctx, pert);
     }
     if (st.limited) limit(out, st, ctx);
+  }
+}
+
+// The tap's and the forward seeds of inputs and constants, as they are read.
+void seed_inputs(const Model::Impl& m, std::vector<AD>& values, const Perturbed& pert) {
+  for (std::size_t var = 0; var < m.variables.size(); ++var) {
+    if (!m.variables[var].is_input) continue;
+    const auto v = static_cast<std::uint32_t>(var);
+    if (pert.forward && pert.forward->seeded[var]) {
+      forward_seed(m.program, values, v, detail::kNone, values[var], *pert.forward);
+    }
+    if (pert.tap && (*pert.tap_seeded)[var]) {
+      tap_seed(m.program, values, v, detail::kNone, values[var], pert);
+    }
   }
 }
 
@@ -612,15 +667,7 @@ void perturb_inputs(const Model::Impl& m, std::vector<T>& values, const Perturbe
   }
   for (const auto& [var, value] : *pert.constant_values) values[var] = constant<T>(value, ctx);
   for (const auto& [var, delta] : *pert.input_offsets) values[var] += delta;
-  if constexpr (!kIsDouble<T>) {
-    if (!pert.tap) return;
-    for (std::size_t var = 0; var < m.variables.size(); ++var) {
-      if (m.variables[var].is_input && (*pert.tap_seeded)[var]) {
-        tap_seed(m.program, values, static_cast<std::uint32_t>(var), detail::kNone, values[var],
-                 pert);
-      }
-    }
-  }
+  if constexpr (!kIsDouble<T>) seed_inputs(m, values, pert);
 }
 
 template <class T, bool kPerturbed>
@@ -691,6 +738,15 @@ void evaluate_chained(const Model::Impl& m, std::vector<AD>& values, const Pertu
   tap.blocks.push_back(block);
 }
 
+// The evaluation's derivative width: the widest value's, at least ctx.size; values the caller
+// left without derivatives are constants of the evaluation.
+void widen(std::vector<AD>& values, Ctx<AD>& ctx) {
+  for (const AD& v : values) ctx.size = std::max(ctx.size, v.derivatives().size());
+  for (AD& v : values) {
+    if (v.derivatives().size() != ctx.size) v.derivatives() = Derivatives::Zero(ctx.size);
+  }
+}
+
 template <class T, bool kPerturbed>
 void evaluate_impl(const Model::Impl& m, std::vector<T>& values, const Perturbed& pert) {
   if constexpr (kPerturbed && !kIsDouble<T>) {
@@ -708,11 +764,10 @@ void evaluate_impl(const Model::Impl& m, std::vector<T>& values, const Perturbed
   if (values.empty()) return;
   Ctx<T> ctx;
   if constexpr (!kIsDouble<T>) {
-    for (const T& v : values) ctx.size = std::max(ctx.size, v.derivatives().size());
-    // Values the caller left without derivatives are constants of the evaluation.
-    for (T& v : values) {
-      if (v.derivatives().size() != ctx.size) v.derivatives() = T::DerType::Zero(ctx.size);
-    }
+    // A model no state direction reaches (an engine fed only its discrete flags) still carries
+    // its forward seeds' directions.
+    ctx.size = kPerturbed && pert.forward ? static_cast<Eigen::Index>(pert.forward->width) : 0;
+    widen(values, ctx);
   }
   if constexpr (kPerturbed) perturb_inputs(m, values, pert, ctx);
   // The operand stack lives on the machine stack when it fits (every bundled model's does), so
@@ -770,9 +825,13 @@ void Model::evaluate(std::vector<T>& values, const Perturbation& perturbation) c
       &perturbation.constant_values_,
       perturbation.tap_,
       perturbation.tap_seeded_,
-      perturbation.tap_owner_};
+      perturbation.tap_owner_,
+      perturbation.forward_ && perturbation.forward_->active ? perturbation.forward_ : nullptr};
   if (pert.tap && (!pert.tap_seeded || pert.tap_seeded->size() != impl_->variables.size())) {
     throw std::invalid_argument(impl_->path + ": the tap's seeds need one flag per variable");
+  }
+  if (pert.forward && pert.forward->seeded.size() != impl_->variables.size()) {
+    throw std::invalid_argument(impl_->path + ": the forward seeds need one flag per variable");
   }
   evaluate_impl<T, true>(*impl_, values, pert);
 }

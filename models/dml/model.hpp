@@ -206,6 +206,29 @@ struct AdjointTap {
   }
 };
 
+// Forward sensitivities' seeds (sensitivity/tangent.cpp): the offsets an AD pass differentiates
+// by, each in a derivative direction of its own. Where the offset goes (a computed variable
+// before its minValue/maxValue, an input or constant as it is read), an AD evaluation through a
+// Perturbation holding these adds 1 to that direction of the variable or, for a table point, the
+// point's interpolation weight at the lookup to the table's output. So one pass whose state
+// carries the sensitivities gives J s + df/dp with every branch the model takes shared, which
+// differences between offset models cannot give where the state sits on a kink the offset moves
+// (a stage's fuel used held at the capacity after burnout). Only directions in [first, first +
+// width) are applied, shifted by -first (the caller's slice of parameters), and only while
+// `active` (the solver's own Jacobian passes through the same run must not see them).
+struct ForwardSeeds {
+  struct Seed {
+    std::uint32_t var = 0;
+    std::uint32_t table = 0xffffffffu;  // Model::tables() index of a table point's table
+    std::uint32_t flat = 0;             // the point, last index fastest
+    std::uint32_t direction = 0;
+  };
+  std::vector<Seed> seeds;
+  std::vector<std::uint8_t> seeded;  // per variable: some seed names it (or its table's output)
+  std::uint32_t first = 0, width = 0;
+  bool active = false;
+};
+
 class Model {
  public:
   static Model load(const std::string& path);
@@ -299,6 +322,9 @@ class Perturbation {
     tap_seeded_ = seeded;
     tap_owner_ = owner;
   }
+  // AD evaluations through this perturbation add the seeds' directions (ForwardSeeds); null:
+  // none. `seeds` must outlive it and have one `seeded` flag per variable.
+  void set_forward_seeds(const ForwardSeeds* seeds) { forward_ = seeds; }
 
  private:
   friend class Model;
@@ -312,6 +338,7 @@ class Perturbation {
   AdjointTap* tap_ = nullptr;
   const std::vector<std::uint8_t>* tap_seeded_ = nullptr;
   std::uint32_t tap_owner_ = 0;
+  const ForwardSeeds* forward_ = nullptr;
 };
 
 }  // namespace gnomon::dml

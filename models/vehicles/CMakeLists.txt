@@ -1,5 +1,6 @@
 add_library(gnomon_vehicles STATIC
   composed_loader.cpp
+  composed_events.cpp
   composed_trim.cpp
   composed_vehicle.cpp
   dml_port.cpp

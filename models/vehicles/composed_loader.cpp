@@ -185,9 +185,8 @@ double ComposedLoader::load_value(const BoundSource& s, int line) const {
     case Kind::parameter:
       return v_.parameters_[s.index].initial_si;
     case Kind::model:
-      return v_.models_[s.model].loaded[s.index] * s.si_factor;
     case Kind::state:
-      return v_.states_[s.index].initial_si;
+      return v_.start_value(s, nullptr);
     default:
       fail(line, s.text + ": a flight-condition signal has no value when the vehicle is loaded");
   }
@@ -423,18 +422,8 @@ void ComposedLoader::order_models() {
 }
 
 void ComposedLoader::evaluate_at_load() {
-  std::vector<std::size_t> all = v_.static_order_;
-  all.insert(all.end(), v_.order_.begin(), v_.order_.end());
-  // Static models come first and depend on static models only, so this is a dependency order.
-  for (std::size_t m : all) {
-    auto& bm = v_.models_[m];
-    bm.loaded = bm.start;
-    for (const auto& f : bm.feeds) {
-      if (f.source.kind == Kind::signal) continue;
-      bm.loaded[f.index] = load_value(f.source, bm.line) / f.si_factor;
-    }
-    bm.model.evaluate(bm.loaded);
-  }
+  std::vector<std::vector<double>> values = v_.evaluate_at_start({});
+  for (std::size_t m = 0; m < v_.models_.size(); ++m) v_.models_[m].loaded = std::move(values[m]);
 }
 
 void ComposedLoader::bind_by_standard_name(const QuantityInfo& info, BoundSource& slot, int& line) {
@@ -631,6 +620,7 @@ void ComposedLoader::load_trigger(const SpecEvent& se, ComposedVehicle::Event& e
   const BoundSource r = resolve(right, se.when.line, true, d, factor);
   check_dimension(r, d, se.when.line, "the trigger's " + left);
   mark_used(r);
+  e.threshold = r;
   e.threshold_si = load_value(r, se.when.line);
 }
 
@@ -647,6 +637,7 @@ void ComposedLoader::load_follower(const SpecEvent& se, std::size_t slot_of_se,
   if (se.delay.source.empty()) return;
   const BoundSource d = resolve(se.delay.source, se.delay.line, true, UnitDimension::time);
   check_dimension(d, UnitDimension::time, se.delay.line, "delay");
+  before.then_delay = d;
   before.then_delay_s = load_value(d, se.delay.line);
   if (!(before.then_delay_s >= 0.0)) fail(se.delay.line, "delay must not be negative");
 }
@@ -667,6 +658,7 @@ ComposedVehicle::Change ComposedLoader::load_change(const SpecWire& s) {
   const BoundSource value = resolve(s.source, s.line, true, u.dimension, u.si_factor);
   check_dimension(value, u.dimension, s.line, s.target);
   mark_used(value);
+  c.source = value;
   c.value_si = load_value(value, s.line);
   if (!c.state) {
     try {

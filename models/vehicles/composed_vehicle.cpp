@@ -415,7 +415,7 @@ void ComposedVehicle::prepare_run(VehicleRunState& run) const {
 
 std::vector<DmlModelRef> ComposedVehicle::dml_models() const {
   std::vector<DmlModelRef> out;
-  for (const BoundModel& m : models_) out.push_back(DmlModelRef{&m.model, &m.start});
+  for (const BoundModel& m : models_) out.push_back(DmlModelRef{&m.model, &m.start, m.is_static});
   return out;
 }
 
@@ -477,33 +477,6 @@ std::string ComposedVehicle::event_note(const Event& e, std::span<const double> 
     note += buf;
   }
   return note;
-}
-
-std::vector<VehicleEvent> ComposedVehicle::vehicle_events() const {
-  std::vector<VehicleEvent> out;
-  for (const Event& e : events_) {
-    VehicleEvent ve;
-    ve.name = e.name;
-    if (e.has_trigger_g) {
-      if (e.on_time) {
-        ve.g = [thr = e.threshold_si](double t, std::span<const double>) { return t - thr; };
-      } else {
-        ve.g = [i = e.state, thr = e.threshold_si](double, std::span<const double> x) {
-          return x[i] - thr;
-        };
-      }
-      ve.direction = e.direction;
-    }
-    ve.apply = [this, &e](double, std::span<double> x, std::span<double> p) {
-      const std::vector<double> before(x.begin(), x.end());
-      for (const Change& c : e.changes) (c.state ? x[c.index] : p[c.index]) = c.value_si;
-      return event_note(e, before, x, p);
-    };
-    ve.then = e.then;
-    ve.then_delay_s = e.then_delay_s;
-    out.push_back(std::move(ve));
-  }
-  return out;
 }
 
 }  // namespace gnomon::models

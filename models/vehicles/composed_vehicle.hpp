@@ -107,7 +107,8 @@ class ComposedVehicle : public VehicleBase<ComposedVehicle> {
   std::size_t num_vehicle_states() const override { return states_.size(); }
   std::vector<double> initial_vehicle_states() const override;
   std::vector<std::string> vehicle_state_names() const override;
-  std::vector<VehicleEvent> vehicle_events() const override;
+  using Vehicle::vehicle_events;
+  std::vector<VehicleEvent> vehicle_events(const Perturbations& perturbations) const override;
   std::vector<std::string> parameter_names() const override;
   void check_parameter(std::size_t index, double value_si) const override;
   std::vector<double> initial_parameters() const override;
@@ -181,9 +182,12 @@ class ComposedVehicle : public VehicleBase<ComposedVehicle> {
     std::vector<double> allowed_si;
     std::optional<double> min_si, max_si;
   };
+  // An event's numbers are read from their sources at the vehicle's start: the *_si values
+  // as loaded, and again through a run's perturbations (vehicle_events).
   struct Change {
     bool state = true;
     std::size_t index = 0;
+    BoundSource source;
     double value_si = 0.0;
   };
   struct Event {
@@ -191,9 +195,11 @@ class ComposedVehicle : public VehicleBase<ComposedVehicle> {
     bool has_trigger_g = false;
     bool on_time = false;
     std::size_t state = 0;
+    BoundSource threshold;
     double threshold_si = 0.0;
     int direction = 0;
     std::string then;
+    BoundSource then_delay;
     double then_delay_s = 0.0;
     std::vector<Change> changes;
     std::string note;
@@ -225,6 +231,12 @@ class ComposedVehicle : public VehicleBase<ComposedVehicle> {
   Vec3<T> cm_shift(std::span<const T> states, const VehicleRunState& run) const;
   std::string event_note(const Event& e, std::span<const double> before,
                          std::span<const double> after, std::span<const double> parameters) const;
+  // Every model at the vehicle's start (states and parameters initial, signals at the inputs'
+  // initial values) through these perturbations (none: as loaded), and a source's SI value
+  // there (values null: the models as loaded); a flight-condition signal has none (the loader
+  // refuses it where one is needed).
+  std::vector<std::vector<double>> evaluate_at_start(const Perturbations& perturbations) const;
+  double start_value(const BoundSource& s, const std::vector<std::vector<double>>* values) const;
   // The models no signal reaches, evaluated at a vehicle state (events; allocates).
   std::vector<std::vector<double>> state_values(std::span<const double> states,
                                                 std::span<const double> parameters) const;

@@ -80,6 +80,9 @@ using Perturbations = std::vector<std::shared_ptr<const dml::Perturbation>>;
 struct DmlModelRef {
   const dml::Model* model = nullptr;
   const std::vector<double>* start = nullptr;
+  // A model no flight signal, state or parameter reaches: a run evaluates it once, in double,
+  // so an AD right-hand side never sees its variables.
+  bool evaluated_once = false;
 };
 
 // Evaluates `model` with the run's perturbation when there is one, as loaded otherwise (so an
@@ -204,6 +207,10 @@ struct VehicleEvent {
   // After firing, schedule the event named `then` at t + then_delay_s (if `then` is not empty).
   std::string then;
   double then_delay_s = 0.0;
+  // The numbers the event was built with (its trigger's threshold, the delay of the event it
+  // schedules, the values it sets), SI: two builds of one event for different perturbations
+  // of the vehicle's models differ exactly where these do.
+  std::vector<double> values_si;
 };
 
 class Vehicle {
@@ -232,8 +239,12 @@ class Vehicle {
   virtual Vec3<AD> cm_shift_body_m(std::span<const AD> vehicle_states,
                                    const VehicleRunState& run) const;
 
-  // The vehicle's own discrete events; their handlers change the run, not the vehicle.
-  virtual std::vector<VehicleEvent> vehicle_events() const { return {}; }
+  // The vehicle's own discrete events for a run with these perturbations of its DAVE-ML models
+  // (by slot of dml_models(); empty or null: as loaded). A threshold, delay or set value read
+  // from a model is that model's value under the run's perturbations, so a dispersed or
+  // offset fuel capacity moves its burnout. Their handlers change the run, not the vehicle.
+  virtual std::vector<VehicleEvent> vehicle_events(const Perturbations& perturbations) const;
+  std::vector<VehicleEvent> vehicle_events() const;
 
   // Named discrete parameters (autopilot commands, mode switches) that case events may change
   // between integration segments, never inside one. Values in SI. Names are resolved to indices
@@ -294,6 +305,15 @@ inline Vec3<AD> Vehicle::cm_shift_body_m(std::span<const AD> vehicle_states,
                                          const VehicleRunState& /*run*/) const {
   const Eigen::Index n = vehicle_states.empty() ? 0 : vehicle_states[0].derivatives().size();
   return Vec3<AD>(ad_constant(0.0, n), ad_constant(0.0, n), ad_constant(0.0, n));
+}
+
+inline std::vector<VehicleEvent> Vehicle::vehicle_events(
+    const Perturbations& /*perturbations*/) const {
+  return {};
+}
+
+inline std::vector<VehicleEvent> Vehicle::vehicle_events() const {
+  return vehicle_events(Perturbations{});
 }
 
 inline std::optional<std::size_t> Vehicle::parameter_index(const std::string& name) const {

@@ -142,13 +142,16 @@ FdCheck check_13p1() {
 // judged by one-sided differences (fd_check.hpp). The first row takes a step 100 times smaller:
 // the launch speed is 0.1 ft/s, and the airspeed, angle of attack and aero force are far from
 // linear over 0.02 ft/s of it, while no integration error limits that row's step. The stage-1
-// thrust, a DAVE-ML constant (1.7e7 N), moves the burnout time through the fuel flow.
+// thrust, a DAVE-ML constant (1.7e7 N), moves the burnout time through the fuel flow; the
+// stage-1 fuel capacity, a variable the inertia model calculates (180 000 kg), moves it through
+// the burnout's threshold and, after it, holds the fuel used on the fuel fraction's kink.
 FdCheck check_17() {
   return {"atmos_17",
           {{"vehicle.coast_time_s", 0.3},
            {"initial.euler_deg[1]", 0.005},
            {"initial.velocity_ned_ft_s[1]", 0.02},
-           {"twostage_prop:stg1maxThrust", 1700.0}},
+           {"twostage_prop:stg1maxThrust", 1700.0},
+           {"twostage_inertia:stg1maxFuel", 18.0}},
           {},
           1e-13,
           1e-6,

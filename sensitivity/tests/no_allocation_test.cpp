@@ -61,7 +61,7 @@ TEST(SensitivityNoAllocation, SensitivityRightHandSide) {
       sc.vehicle->make_run_state(sc.vehicle_parameters, sc.dml_perturbations);
   const std::vector<double> y0 = simulator::initial_state(sc);
   Tangent tangent(p, run);
-  run.parameter_tangents = &tangent.parameter_tangents();
+  tangent.attach(run);
   const simulator::SensitivityRun r = tangent.make_run(y0);
   const std::size_t n = y0.size(), np = p.parameters.size();
   std::vector<double> ydot(n), s(r.system.s0), sdot(n * np);

@@ -87,6 +87,35 @@ TEST(SensitivityEvents, Case17BurnoutAndStagingTimes) {
   EXPECT_NEAR(d["stage2_burnout"][1], 0.0, 1e-9);
 }
 
+// Case 17's stages burn at fixed rates from a start, so each burnout comes when its capacity C
+// is used: tau = t_start + C / mdot and d(tau)/dC = 1 / mdot = (tau - t_start) / C, staging
+// and stage 2 moving with stage 1's burnout. The capacities are DAVE-ML variables of the
+// inertia model and the burnout thresholds read them, so offsetting one moves its event.
+TEST(SensitivityEvents, Case17BurnoutsMoveWithTheFuelCapacities) {
+  const Problem p = make_problem(runner::resolve_case_path("atmos_17"), {},
+                                 {"twostage_inertia:stg1maxFuel", "twostage_inertia:stg2maxFuel"});
+  const SensitivitySummary s = run(p, [](std::span<const double>, std::span<const double>) {});
+  std::map<std::string, double> tau;
+  for (const events::EventLogEntry& e : s.run.result.log) tau[e.name] = e.t;
+  std::map<std::string, std::vector<double>> d;
+  for (const auto& [name, v] : s.event_time_derivatives) d[name] = v;
+  // The thresholds as the vehicle reads them: each stage's capacity, in kg.
+  const auto events = p.nominal.vehicle->vehicle_events(p.nominal.dml_perturbations);
+  ASSERT_EQ(events.size(), 3u);
+  const double c1 = events[0].values_si.at(0), c2 = events[2].values_si.at(0);
+  EXPECT_GT(c1, 1e5);
+  EXPECT_GT(c2, 1e4);
+  const double burn1 = tau.at("stage1_burnout");
+  const double burn2 = tau.at("stage2_burnout") - tau.at("staging_stage2_ignition");
+  ASSERT_EQ(d.count("stage1_burnout"), 1u);
+  EXPECT_NEAR(d["stage1_burnout"][0], burn1 / c1, 1e-8 * burn1 / c1);
+  EXPECT_NEAR(d["stage1_burnout"][1], 0.0, 1e-12);
+  EXPECT_NEAR(d["staging_stage2_ignition"][0], burn1 / c1, 1e-8 * burn1 / c1);
+  EXPECT_NEAR(d["staging_stage2_ignition"][1], 0.0, 1e-12);
+  EXPECT_NEAR(d["stage2_burnout"][0], burn1 / c1, 1e-8 * burn1 / c1);
+  EXPECT_NEAR(d["stage2_burnout"][1], burn2 / c2, 1e-8 * burn2 / c2);
+}
+
 TEST(SensitivityEvents, CommandEventTimeIsAParameter) {
   auto d = event_time_derivatives("atmos_13p1", {"event.altitude_step.time_s"});
   ASSERT_EQ(d.count("altitude_step"), 1u);

@@ -55,6 +55,38 @@ TEST(TwoStage, BurnTimesFollowFromTheModels) {
   EXPECT_EQ(s2.loads.propulsive_force_N.x(), 5e6);
 }
 
+// A run's perturbation of the inertia model (a Monte Carlo sample, a sensitivity's offset)
+// moves the burnout threshold and the value burnout snaps to with it; unperturbed, the events
+// are the loader's, bit for bit.
+TEST(TwoStage, BurnoutFollowsThePerturbedFuelCapacity) {
+  const ComposedVehicle v(test::bundled_config());
+  const auto refs = v.dml_models();
+  std::size_t slot = refs.size();
+  for (std::size_t k = 0; k < refs.size(); ++k) {
+    if (refs[k].model->model_name() == "twostage_inertia") slot = k;
+  }
+  ASSERT_LT(slot, refs.size());
+  const dml::Model& inertia = *refs[slot].model;
+  auto p = std::make_shared<dml::Perturbation>(inertia);
+  p->add_to_variable(inertia.index("stg1maxFuel"), -1000.0, *refs[slot].start);
+  Perturbations perturbations(refs.size());
+  perturbations[slot] = p;
+  const auto moved = v.vehicle_events(perturbations);
+  const auto loaded = v.vehicle_events();
+  ASSERT_EQ(moved.size(), 3u);
+  EXPECT_EQ(v.vehicle_events(Perturbations(refs.size())).at(0).values_si, loaded[0].values_si);
+  auto x = states(179000.0, 0, true, false, false);
+  EXPECT_EQ(moved[0].g(0.0, x), 0.0);
+  EXPECT_EQ(loaded[0].g(0.0, x), -1000.0);
+  EXPECT_NE(moved[0].values_si, loaded[0].values_si);
+  x[twostage::kStage1FuelUsed] += 1e-9;
+  (void)moved[0].apply(37.2, x, {});
+  EXPECT_EQ(x[twostage::kStage1FuelUsed], 179000.0);
+  // Stage 2's capacity, the coast and staging do not depend on it.
+  EXPECT_EQ(moved[1].values_si, loaded[1].values_si);
+  EXPECT_EQ(moved[2].values_si, loaded[2].values_si);
+}
+
 TEST(TwoStage, MassIsContinuousInFuelAndStepsOnlyAtStaging) {
   const ComposedVehicle v(test::bundled_config());
   EXPECT_DOUBLE_EQ(v.mass_properties(states(90000, 0, true, false, false)).mass_kg, 224000.0);
