@@ -130,18 +130,12 @@ std::vector<std::string> expand_names(const models::Vehicle& vehicle,
 
 models::Perturbations offset_perturbations(const simulator::Scenario& sc, const DmlParameter& d,
                                            double offset) {
-  const auto refs = sc.vehicle->dml_models();
-  models::Perturbations out = sc.dml_perturbations;
-  out.resize(refs.size());
-  auto p = out[d.slot] ? std::make_shared<dml::Perturbation>(*out[d.slot])
-                       : std::make_shared<dml::Perturbation>(*refs[d.slot].model);
-  if (d.table_point) {
-    p->add_to_table_point(d.index, d.flat, offset);
-  } else {
-    p->add_to_variable(d.index, offset, *refs[d.slot].start);
-  }
-  out[d.slot] = std::move(p);
-  return out;
+  runner::DmlTarget t;
+  t.slot = d.slot;
+  t.kind = d.table_point ? runner::DmlTarget::Kind::table_point : runner::DmlTarget::Kind::variable;
+  t.index = d.index;
+  t.flat = d.flat;
+  return runner::with_offset(*sc.vehicle, sc.dml_perturbations, t, offset);
 }
 
 GradientProblem make_problem(const std::string& case_path,

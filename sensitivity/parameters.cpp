@@ -61,14 +61,22 @@ montecarlo::DispersionSpec resolve_one(const std::string& case_path,
   }
 }
 
-// A DAVE-ML offset of a case trimmed for steady flight: the two scenarios re-trimmed at p +- h
-// difference trims, whose last Newton step's residual, divided by h, makes their steady flight
-// drift apart in time (the Navion's bank at 30 s by Clda: 2.7e-5 off, docs/sensitivity.md).
-// Their state and run parameters are taken instead from the trim's tangent,
-// z* +- h dz/dp with dz/dp = -(R_z^T R_z)^-1 R_z^T R_p at the nominal solution z* (R_p the
-// residual's central difference between the two offsets, exact for a residual linear in them),
-// which the central difference of the scenarios then gives exactly.
-void on_trim_tangent(const simulator::Scenario& nominal, double h, PerturbedScenarios& ps) {
+// A DAVE-ML offset of a case trimmed for steady flight: two scenarios re-trimmed at p +- h
+// would difference trims, whose last Newton step's residual, divided by h, makes their steady
+// flight drift apart in time (the Navion's bank at 30 s by Clda: 2.7e-5 off,
+// docs/sensitivity.md). So they are the nominal with the offset, not re-trimmed (no trim to
+// fail), their state and run parameters on the trim's tangent, z* +- h dz/dp with dz/dp =
+// -(R_z^T R_z)^-1 R_z^T R_p at the nominal solution z* (R_p the residual's central difference
+// between the two offsets, exact for a residual linear in them), which the central difference
+// of the scenarios then gives exactly.
+PerturbedScenarios on_trim_tangent(const simulator::Scenario& nominal, const std::string& name,
+                                   double h) {
+  const runner::DmlTarget target = runner::find_dml_parameter(*nominal.vehicle, name);
+  PerturbedScenarios ps{nominal, nominal};
+  ps.plus.dml_perturbations =
+      runner::with_offset(*nominal.vehicle, nominal.dml_perturbations, target, h);
+  ps.minus.dml_perturbations =
+      runner::with_offset(*nominal.vehicle, nominal.dml_perturbations, target, -h);
   const Eigen::VectorXd r_p = (runner::steady_residual(nominal, ps.plus.dml_perturbations) -
                                runner::steady_residual(nominal, ps.minus.dml_perturbations)) /
                               (2.0 * h);
@@ -76,6 +84,7 @@ void on_trim_tangent(const simulator::Scenario& nominal, double h, PerturbedScen
   const Eigen::VectorXd z = runner::steady_unknowns(nominal);
   runner::set_steady_unknowns(ps.plus, z + h * dz);
   runner::set_steady_unknowns(ps.minus, z - h * dz);
+  return ps;
 }
 
 }  // namespace
@@ -112,10 +121,10 @@ Problem make_problem(const std::string& case_path, const std::vector<runner::Ove
         refuse(name, std::string("at nominal +- step: ") + e.what());
       }
     };
-    PerturbedScenarios ps{build(par.nominal + par.step), build(par.nominal - par.step)};
-    if (p.nominal.steady_trim && runner::is_dml_parameter(name)) {
-      on_trim_tangent(p.nominal, par.step, ps);
-    }
+    PerturbedScenarios ps =
+        p.nominal.steady_trim && runner::is_dml_parameter(name)
+            ? on_trim_tangent(p.nominal, name, par.step)
+            : PerturbedScenarios{build(par.nominal + par.step), build(par.nominal - par.step)};
     if (ps.plus.time_events.size() != p.nominal.time_events.size() ||
         ps.minus.time_events.size() != p.nominal.time_events.size()) {
       refuse(name, "changes which events the case has");
