@@ -651,6 +651,10 @@ class AdjointPass {
       Segment& s = segments_[k];
       run_.parameters = s.parameters;
       products_.dparam() = s.dparam;
+      // What was taken at (t, y) belongs to the segment after: its run parameters and
+      // d(run parameters)/dp, which a command event changes with the state unchanged.
+      user_.jac_t = std::numeric_limits<double>::quiet_NaN();
+      products_.new_segment();
       if (s.solver) {
         s.solver->backward(ctx_.get(), lmm_, s.t1, s.t0, lambda, integrals, p_.nominal.solver);
         result_.backward_steps += s.solver->backward_steps;

@@ -29,11 +29,12 @@ std::vector<double> seed_columns(const std::vector<AD>& yd, std::size_t seeds) {
 
 // The same by the chain: d(f_i)/d(output j) (fo) times the tap's d(output)/d(seed) rows.
 std::vector<double> chained_columns(const dml::AdjointTap& tap, const std::vector<double>& fo,
-                                    std::size_t n, std::size_t outputs, std::size_t seeds) {
+                                    std::size_t n, std::size_t first_output, std::size_t outputs,
+                                    std::size_t seeds) {
   std::vector<double> out(n * seeds, 0.0);
   for (const dml::AdjointTap::Block& b : tap.blocks) {
     for (std::uint32_t o = 0; o < b.output_count; ++o) {
-      const std::size_t j = b.direction - n + o;
+      const std::size_t j = b.direction - first_output + o;
       for (std::uint32_t s = 0; s < b.seed_count; ++s) {
         const double row = tap.rows[b.row_begin + o * b.seed_count + s];
         for (std::size_t i = 0; i < n; ++i)
@@ -153,6 +154,8 @@ ReverseProducts::ReverseProducts(const GradientProblem& problem)
       any = any || dp[k] != 0.0;
     }
     c.rhs_dependent = !cp.parameters[j].initial_only || any;
+    c.tangent = c.rhs_dependent && cp.parameters[j].through_parameters;
+    if (c.tangent) tangents_.push_back(case_.size());
     dparam_.push_back(std::move(dp));
     case_.push_back(std::move(c));
   }
@@ -244,28 +247,45 @@ void ReverseProducts::backward_jacobian(double t, std::span<const double> y, Eig
   eom::jacobian(sc_.environment, *sc_.vehicle, run_, t, y, jac, jac_scratch_);
 }
 
+void ReverseProducts::seed_tangents(std::size_t width) {
+  if (tangents_.empty()) return;
+  const std::size_t slots = run_.parameters.size();
+  ptan_.width = width;
+  ptan_.d.assign(slots * width, 0.0);
+  for (std::size_t k = 0; k < tangents_.size(); ++k) {
+    const std::vector<double>& dp = dparam_[tangents_[k]];
+    for (std::size_t slot = 0; slot < slots && slot < dp.size(); ++slot) {
+      ptan_.d[slot * width + n_ + k] = dp[slot];
+    }
+  }
+  run_.parameter_tangents = &ptan_;
+}
+
 bool ReverseProducts::chain_pass(double t, std::span<const double> y, Eigen::MatrixXd& jac) {
   chain_valid_ = false;
   const auto n = static_cast<Eigen::Index>(n_);
-  if (problem_.dml.empty() || n >= chain_width_) return false;
+  const auto nk = static_cast<Eigen::Index>(tangents_.size());
+  if (problem_.dml.empty() || n + nk >= chain_width_) return false;
   tap_.clear();
   tap_.recording = true;
   tap_.chain = true;
-  tap_.output_direction = static_cast<std::uint32_t>(n_);
+  tap_.output_direction = static_cast<std::uint32_t>(n + nk);
   for (std::size_t k = 0; k < n_; ++k) {
     ya_[k].value() = y[k];
     ya_[k].derivatives() = Derivatives::Unit(chain_width_, static_cast<Eigen::Index>(k));
   }
+  seed_tangents(static_cast<std::size_t>(chain_width_));
   eom::derivatives<AD>(sc_.environment, *sc_.vehicle, run_, t, ya_, yd_, snap_ad_);
+  run_.parameter_tangents = nullptr;
   tap_.recording = false;
   tap_.chain = false;
-  const auto outputs = static_cast<Eigen::Index>(tap_.output_direction) - n;
+  const auto outputs = static_cast<Eigen::Index>(tap_.output_direction) - n - nk;
   jac.resize(n, n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const auto& d = yd_[static_cast<std::size_t>(i)].derivatives();
     for (Eigen::Index c = 0; c < n; ++c) jac(i, c) = c < d.size() ? d[c] : 0.0;
   }
-  if (tap_.overflow || n + outputs > chain_width_) {
+  if (tap_.overflow || n + nk + outputs > chain_width_) {
     // More tapped outputs than the last pass had: once more at full width.
     if (chain_width_ >= kMaxDerivatives) return false;
     chain_width_ = kMaxDerivatives;
@@ -274,16 +294,20 @@ bool ReverseProducts::chain_pass(double t, std::span<const double> y, Eigen::Mat
   outputs_ = static_cast<std::size_t>(outputs);
   fo_.resize(n_ * outputs_);
   go_.resize(outputs_);
+  fk_.resize(n_ * tangents_.size());
   for (std::size_t i = 0; i < n_; ++i) {
     const auto& d = yd_[i].derivatives();
+    const auto at = [&](Eigen::Index c) { return c < d.size() ? d[c] : 0.0; };
+    for (std::size_t k = 0; k < tangents_.size(); ++k) {
+      fk_[i * tangents_.size() + k] = at(n + static_cast<Eigen::Index>(k));
+    }
     for (std::size_t j = 0; j < outputs_; ++j) {
-      const auto at = n + static_cast<Eigen::Index>(j);
-      fo_[i * outputs_ + j] = at < d.size() ? d[at] : 0.0;
+      fo_[i * outputs_ + j] = at(n + nk + static_cast<Eigen::Index>(j));
     }
   }
-  // The next passes carry just the state's and the outputs' directions (an evaluation taps the
-  // same models every time).
-  chain_width_ = n + std::max<Eigen::Index>(outputs, 1);
+  // The next passes carry just the state's, the tangents' and the outputs' directions (an
+  // evaluation taps the same models every time).
+  chain_width_ = n + nk + std::max<Eigen::Index>(outputs, 1);
   chain_t_ = t;
   chain_y_.assign(y.begin(), y.end());
   chain_valid_ = true;
@@ -298,7 +322,8 @@ bool ReverseProducts::chain_agrees(double t, std::span<const double> y, Eigen::M
   const std::vector<double> direct = seed_columns(yd_, seeds);
   const std::vector<dml::AdjointTap::Seed> direct_seeds = tap_.seeds;
   if (!chain_pass(t, y, jac) || !same_seeds(tap_.seeds, direct_seeds)) return false;
-  return rows_agree(chained_columns(tap_, fo_, n_, outputs_, seeds), direct, n_, seeds);
+  return rows_agree(chained_columns(tap_, fo_, n_, n_ + tangents_.size(), outputs_, seeds), direct,
+                    n_, seeds);
 }
 
 void ReverseProducts::chain_products(std::span<const double> lambda, double scale,
@@ -308,8 +333,13 @@ void ReverseProducts::chain_products(std::span<const double> lambda, double scal
     for (std::size_t i = 0; i < n_; ++i) g += lambda[i] * fo_[i * outputs_ + j];
     go_[j] = g;
   }
+  for (std::size_t k = 0; k < tangents_.size(); ++k) {
+    double g = 0.0;
+    for (std::size_t i = 0; i < n_; ++i) g += lambda[i] * fk_[i * tangents_.size() + k];
+    out[case_[tangents_[k]].name] += scale * g;
+  }
   for (const dml::AdjointTap::Block& b : tap_.blocks) {
-    const double* g_out = go_.data() + (b.direction - n_);
+    const double* g_out = go_.data() + (b.direction - n_ - tangents_.size());
     for (std::uint32_t s = 0; s < b.seed_count; ++s) {
       double g = 0.0;
       for (std::uint32_t o = 0; o < b.output_count; ++o) {
@@ -371,7 +401,9 @@ void ReverseProducts::follow(const CaseParam& c, Side& side, double sign, std::s
 void ReverseProducts::add_lambda_fp(double t, std::span<const double> y,
                                     std::span<const double> lambda, double scale,
                                     std::span<double> out) {
-  if (chain_valid_ && t == chain_t_ && std::equal(y.begin(), y.end(), chain_y_.begin())) {
+  const bool chained =
+      chain_valid_ && t == chain_t_ && std::equal(y.begin(), y.end(), chain_y_.begin());
+  if (chained) {
     chain_products(lambda, scale, out);
   } else if (!problem_.dml.empty()) {
     std::uint32_t w0 = 0;
@@ -394,7 +426,7 @@ void ReverseProducts::add_lambda_fp(double t, std::span<const double> y,
   }
   for (std::size_t j = 0; j < case_.size(); ++j) {
     CaseParam& c = case_[j];
-    if (!c.rhs_dependent) continue;
+    if (!c.rhs_dependent || (chained && c.tangent)) continue;
     follow(c, c.plus, +1.0, j);
     follow(c, c.minus, -1.0, j);
     eom::derivatives<double>(c.plus.scenario->environment, *c.plus.scenario->vehicle, c.plus.run, t,

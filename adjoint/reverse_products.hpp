@@ -43,6 +43,8 @@ class ReverseProducts {
   models::VehicleRunState& run() { return run_; }
   // Per case parameter: d(run parameters)/dp, which command events change.
   std::vector<std::vector<double>>& dparam() { return dparam_; }
+  // The run parameters or dparam changed: nothing taken at an earlier (t, y) is reused.
+  void new_segment() { chain_valid_ = false; }
 
   void f(double t, std::span<const double> y, std::span<double> ydot);
   // While on, f() and jacobian() note which table points the run reads (the tap records double
@@ -127,6 +129,10 @@ class ReverseProducts {
     std::size_t name = 0;
     double h = 0.0;
     bool rhs_dependent = false;
+    // It reaches f only through the run parameters (an [initial] or [event] key, the trim's
+    // unknowns): in the chained pass, their derivatives d(run parameters)/dp ride as directions
+    // of their own after the state's (ParameterTangents), where they are not differenced.
+    bool tangent = false;
     bool dml = false;  // a DAVE-ML parameter differenced (its initial state does not move)
     Side plus, minus;
   };
@@ -181,7 +187,13 @@ class ReverseProducts {
   double chain_t_ = 0.0;
   std::vector<double> chain_y_;
   std::size_t outputs_ = 0;
-  std::vector<double> fo_, go_;  // d(f_i)/d(output j) at [i * outputs_ + j]; lambda^T of it
+  std::vector<double> fo_, go_;        // d(f_i)/d(output j) at [i * outputs_ + j]; lambda^T of it
+  std::vector<std::size_t> tangents_;  // the case_ entries with `tangent`
+  std::vector<double> fk_;             // d(f_i)/d(tangents_[k]) at [i * tangents_.size() + k]
+  models::ParameterTangents ptan_;
+  // The run state's parameter tangents for a chained pass of this width (none without
+  // tangents); the pass resets the run state's pointer after it.
+  void seed_tangents(std::size_t width);
   eom::JacobianScratch jac_scratch_;
 
   std::vector<AD> ya_, yd_, cols_;

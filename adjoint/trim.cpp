@@ -130,8 +130,9 @@ GradientProblem with_trim_unknowns(const GradientProblem& problem) {
     par.scale = std::max(std::abs(form.z[k]), 1.0);
     par.step = sensitivity::kRelativeStep * par.scale;
     // The unknowns reach the right-hand side through the run parameters only (the controls,
-    // the result parameters), which the adjoint's products difference.
+    // the result parameters), whose derivatives the adjoint's chained AD pass carries.
     par.initial_only = true;
+    par.through_parameters = true;
     Eigen::VectorXd plus = form.z, minus = form.z;
     plus[k] += par.step;
     minus[k] -= par.step;
