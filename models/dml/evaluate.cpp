@@ -513,17 +513,24 @@ struct Perturbed {
   const ForwardSeeds* forward = nullptr;  // null unless active
 };
 
-// The interpolation weight of point `flat` at table `table`'s lookup with the current values.
+// The points table `table`'s lookup reads at the current values and their interpolation
+// weights (at most 64 of each), their count returned.
 template <class T>
-double point_weight(const Program& p, const std::vector<T>& values, std::uint32_t table,
-                    std::uint32_t flat) {
+std::uint32_t lookup_weights(const Program& p, const std::vector<T>& values, std::uint32_t table,
+                             std::uint32_t* points, double* w) {
   const detail::Table& t = p.tables[table];
   const detail::Axis* axes = p.axes.data() + t.axis_begin;
   double x[32];
   for (std::uint32_t a = 0; a < t.axis_count; ++a) x[a] = value_of(values[axes[a].var]);
+  return detail::gridded_point_weights(p, t, x, points, w, 64);
+}
+
+// The interpolation weight of point `flat` at table `table`'s lookup with the current values.
+double point_weight(const Program& p, const std::vector<AD>& values, std::uint32_t table,
+                    std::uint32_t flat) {
   std::uint32_t points[64];
   double w[64];
-  const std::uint32_t count = detail::gridded_point_weights(p, t, x, points, w, 64);
+  const std::uint32_t count = lookup_weights(p, values, table, points, w);
   double sum = 0.0;
   for (std::uint32_t k = 0; k < count; ++k) sum += points[k] == flat ? w[k] : 0.0;
   return sum;
@@ -556,13 +563,9 @@ void tap_seed(const Program& p, const std::vector<T>& values, std::uint32_t var,
   seed.owner = pert.tap_owner;
   seed.var = var;
   if (table != detail::kNone) {
-    const detail::Table& t = p.tables[table];
-    const detail::Axis* axes = p.axes.data() + t.axis_begin;
-    double x[32];
-    for (std::uint32_t a = 0; a < t.axis_count; ++a) x[a] = value_of(values[axes[a].var]);
     std::uint32_t flat[64];
     double w[64];
-    const std::uint32_t count = detail::gridded_point_weights(p, t, x, flat, w, 64);
+    const std::uint32_t count = lookup_weights(p, values, table, flat, w);
     seed.table = table;
     seed.point_begin = static_cast<std::uint32_t>(tap.points.size());
     seed.point_count = count;
