@@ -72,6 +72,26 @@ TEST(RocketEvents, DaveMlCaseTimesAndMasses) {
   EXPECT_EQ(mass_kg(r, 2000), 19000.0);
 }
 
+// A run whose inertia model carries an offset of the stage-1 capacity (as --set, a Monte Carlo
+// sample or a sensitivity's perturbed scenario gives it) burns out when that much is used: the
+// run loop's events read the model through the run's perturbation. Staging keeps its coast, and
+// the burnout's mass is what the offset model computes for an empty stage 1.
+TEST(RocketEvents, AnOffsetFuelCapacityMovesTheBurnout) {
+  const double mdot1 = 17e6 / (360.0 * 9.8066);
+  const simulator::Scenario sc = runner::build_scenario(
+      runner::parse_case("atmos_17", {{"twostage_inertia:stg1maxFuel", "-1000"}}));
+  const auto summary = simulator::run(sc, [](std::span<const double>) {});
+  const auto& log = summary.result.log;
+  ASSERT_EQ(log.size(), 3u);
+  EXPECT_EQ(log[0].name, "stage1_burnout");
+  EXPECT_NEAR(log[0].t, 179000.0 / mdot1, 1e-9);
+  EXPECT_NEAR(log[1].t, 179000.0 / mdot1 + 96.79, 1e-9);
+  EXPECT_NE(log[0].note.find("stage1_fuel_used 179000 -> 179000"), std::string::npos)
+      << log[0].note;
+  const auto m = mass_change(log[0].note);
+  EXPECT_NEAR(m.first, 135000.0, 1e-6);
+}
+
 class RocketEachSolver : public ::testing::TestWithParam<solvers::Method> {};
 
 // Every method finds the same events at the same times (the final state is compared across
