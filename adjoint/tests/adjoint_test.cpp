@@ -2,8 +2,12 @@
 // sensitivity/ library: another method, the same derivatives).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <random>
 #include <string>
@@ -494,6 +498,77 @@ TEST(AdjointProblem, RefusesBadInput) {
   EXPECT_FALSE(make_problem(case_path("atmos_13p1"), {}, "altitudeMsl_ft@1", {"F16_aero:cm"},
                             runner::UnitSystem::nasa, true)
                    .retrim);
+}
+
+// A vehicle event that sets a run parameter from a DAVE-ML variable: at t = 2 s the lag law's
+// command becomes its constant k. Forward sensitivities carry d(command)/dk = 1 from the event
+// on, and x' = (u - x) / 2 gives dx(4)/dk = 1 - exp(-1); the adjoint refuses k in one line.
+TEST(AdjointProblem, AnEventSettingARunParameterFromAModel) {
+  namespace fs = std::filesystem;
+  const fs::path dir =
+      fs::temp_directory_path() / ("gnomon_adjoint_event_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "lag.dml") << R"(<?xml version="1.0"?>
+<DAVEfunc xmlns="http://daveml.org/2010/DAVEML">
+  <fileHeader name="lag"/>
+  <variableDef name="command" varID="u" units="nd"><isInput/></variableDef>
+  <variableDef name="lagState" varID="x" units="nd"><isInput/><isState/></variableDef>
+  <variableDef name="gain" varID="k" units="nd" initialValue="1"/>
+  <variableDef name="lagRate" varID="xdot" units="nd">
+    <calculation><math><apply><divide/><apply><minus/><ci>u</ci><ci>x</ci></apply><cn>2</cn>
+    </apply></math></calculation>
+    <isOutput/><isStateDeriv/>
+  </variableDef>
+</DAVEfunc>
+)";
+  std::ofstream(dir / "lag.vehicle") << R"([vehicle]
+name = lag
+[model law]
+file = lag.dml
+input.command = parameter.command
+input.lagState = state.lag
+[model inertia]
+file = cannonball_inertia.dml
+[parameter command]
+initial = 0.5
+[state lag]
+rate = law.lagRate
+[event step]
+when = time >= 2
+set = parameter.command law.k
+[columns]
+lag = state.lag
+)";
+  std::ofstream(dir / "lag.case") << R"([case]
+title = a lag law whose command a vehicle event sets from the law's constant
+end_time_s = 4
+[initial]
+latitude_deg = 0
+longitude_deg = 0
+altitude_ft = 30000
+[vehicle]
+file = lag.vehicle
+)";
+  const std::string path = (dir / "lag.case").string();
+  const sensitivity::Problem forward = sensitivity::make_problem(path, {}, {"lag:k"});
+  const std::size_t lag = simulator::num_output_columns(*forward.nominal.vehicle) - 1;
+  const std::vector<double> f = forward_at(forward, lag, 4.0);
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_NEAR(f[0], 1.0 - std::exp(-1.0), 1e-7);
+  const GradientProblem p =
+      make_problem(path, {}, "lag@4", {"lag:k"}, runner::UnitSystem::si, false);
+  try {
+    (void)gradient(p);
+    ADD_FAILURE() << "the adjoint took lag:k";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("--params lag:k: moves the value the event step sets a run parameter to"),
+              std::string::npos)
+        << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos);
+  }
+  std::error_code ec;
+  fs::remove_all(dir, ec);
 }
 
 }  // namespace
