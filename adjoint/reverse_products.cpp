@@ -625,31 +625,29 @@ ReverseProducts::EventTerms ReverseProducts::event_terms(
   out.g_p.assign(np, 0.0);
   out.d_delay.assign(np, 0.0);
   std::vector<double> xa, xb, pa, pb;
+  // One differenced parameter's terms from its maps' results xa, xb and its events either side.
+  const auto add = [&](std::size_t name, double h, const models::VehicleEvent& plus,
+                       const models::VehicleEvent& minus) {
+    double g = 0.0;
+    for (std::size_t k = 0; k < lv.size(); ++k) g += lv[k] * (xa[k] - xb[k]);
+    out.lambda_hp[name] += g / (2.0 * h);
+    if (plus.g && minus.g) out.g_p[name] += (plus.g(t, xv) - minus.g(t, xv)) / (2.0 * h);
+    out.d_delay[name] += (plus.then_delay_s - minus.then_delay_s) / (2.0 * h);
+  };
   for (std::size_t j = 0; j < case_.size(); ++j) {
     const CaseParam& c = case_[j];
     event_sides(t, i, j, xv, params, dparam_before[j], xa, xb, pa, pb);
-    double g = 0.0;
-    for (std::size_t k = 0; k < lv.size(); ++k) g += lv[k] * (xa[k] - xb[k]);
-    out.lambda_hp[c.name] = g / (2.0 * c.h);
-    const models::VehicleEvent& plus = c.plus.events[i];
-    const models::VehicleEvent& minus = c.minus.events[i];
-    if (plus.g && minus.g) out.g_p[c.name] = (plus.g(t, xv) - minus.g(t, xv)) / (2.0 * c.h);
-    out.d_delay[c.name] = (plus.then_delay_s - minus.then_delay_s) / (2.0 * c.h);
+    add(c.name, c.h, c.plus.events[i], c.minus.events[i]);
   }
+  // The event-moving DAVE-ML parameters' run parameters do not move before the event.
   for (const EventParam& e : event_dml_) {
-    const models::VehicleEvent& plus = e.plus[i];
-    const models::VehicleEvent& minus = e.minus[i];
     xa.assign(xv.begin(), xv.end());
     xb.assign(xv.begin(), xv.end());
     pa.assign(params.begin(), params.end());
     pb.assign(params.begin(), params.end());
-    plus.apply(t, xa, pa);
-    minus.apply(t, xb, pb);
-    double g = 0.0;
-    for (std::size_t k = 0; k < lv.size(); ++k) g += lv[k] * (xa[k] - xb[k]);
-    out.lambda_hp[e.name] += g / (2.0 * e.h);
-    if (plus.g && minus.g) out.g_p[e.name] += (plus.g(t, xv) - minus.g(t, xv)) / (2.0 * e.h);
-    out.d_delay[e.name] += (plus.then_delay_s - minus.then_delay_s) / (2.0 * e.h);
+    e.plus[i].apply(t, xa, pa);
+    e.minus[i].apply(t, xb, pb);
+    add(e.name, e.h, e.plus[i], e.minus[i]);
   }
   return out;
 }

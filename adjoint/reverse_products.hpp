@@ -96,8 +96,6 @@ class ReverseProducts {
                          std::span<const double> params,
                          const std::vector<std::vector<double>>& dparam_before,
                          std::span<const double> lv) const;
-  // Whether any case parameter is differenced (none: no event terms by parameter).
-  bool has_case_params() const { return !case_.empty(); }
   // DAVE-ML parameters whose variable or table the right-hand side's AD evaluation does not
   // reach at (t, y) — a model a vehicle evaluates once per run, in double (a vehicle file's
   // static models, mass properties) — are differenced instead, between scenarios with the

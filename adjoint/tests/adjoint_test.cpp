@@ -2,12 +2,8 @@
 // sensitivity/ library: another method, the same derivatives).
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <memory>
 #include <random>
 #include <string>
@@ -22,6 +18,8 @@
 #include "sensitivity/run.hpp"
 #include "sensitivity/tests/fd_check.hpp"
 #include "simulator/output_columns.hpp"
+#include "tests/support/lag_vehicle.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace gnomon::adjoint {
 namespace {
@@ -504,52 +502,13 @@ TEST(AdjointProblem, RefusesBadInput) {
 // command becomes its constant k. Forward sensitivities carry d(command)/dk = 1 from the event
 // on, and x' = (u - x) / 2 gives dx(4)/dk = 1 - exp(-1); the adjoint refuses k in one line.
 TEST(AdjointProblem, AnEventSettingARunParameterFromAModel) {
-  namespace fs = std::filesystem;
-  const fs::path dir =
-      fs::temp_directory_path() / ("gnomon_adjoint_event_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  std::ofstream(dir / "lag.dml") << R"(<?xml version="1.0"?>
-<DAVEfunc xmlns="http://daveml.org/2010/DAVEML">
-  <fileHeader name="lag"/>
-  <variableDef name="command" varID="u" units="nd"><isInput/></variableDef>
-  <variableDef name="lagState" varID="x" units="nd"><isInput/><isState/></variableDef>
-  <variableDef name="gain" varID="k" units="nd" initialValue="1"/>
-  <variableDef name="lagRate" varID="xdot" units="nd">
-    <calculation><math><apply><divide/><apply><minus/><ci>u</ci><ci>x</ci></apply><cn>2</cn>
-    </apply></math></calculation>
-    <isOutput/><isStateDeriv/>
-  </variableDef>
-</DAVEfunc>
-)";
-  std::ofstream(dir / "lag.vehicle") << R"([vehicle]
-name = lag
-[model law]
-file = lag.dml
-input.command = parameter.command
-input.lagState = state.lag
-[model inertia]
-file = cannonball_inertia.dml
-[parameter command]
-initial = 0.5
-[state lag]
-rate = law.lagRate
-[event step]
-when = time >= 2
-set = parameter.command law.k
-[columns]
-lag = state.lag
-)";
-  std::ofstream(dir / "lag.case") << R"([case]
-title = a lag law whose command a vehicle event sets from the law's constant
-end_time_s = 4
-[initial]
-latitude_deg = 0
-longitude_deg = 0
-altitude_ft = 30000
-[vehicle]
-file = lag.vehicle
-)";
-  const std::string path = (dir / "lag.case").string();
+  const testing_support::TempDir dir("gnomon_adjoint_event");
+  dir.write("lag.dml", testing_support::kLagLaw);
+  dir.write("lag.vehicle", std::string(testing_support::kLagVehicle) +
+                               "[event step]\nwhen = time >= 2\nset = parameter.command law.k\n");
+  const std::string path = dir.write(
+      "lag.case",
+      testing_support::lag_case("a lag law whose command a vehicle event sets from its constant"));
   const sensitivity::Problem forward = sensitivity::make_problem(path, {}, {"lag:k"});
   const std::size_t lag = simulator::num_output_columns(*forward.nominal.vehicle) - 1;
   const std::vector<double> f = forward_at(forward, lag, 4.0);
@@ -567,8 +526,6 @@ file = lag.vehicle
         << what;
     EXPECT_EQ(what.find('\n'), std::string::npos);
   }
-  std::error_code ec;
-  fs::remove_all(dir, ec);
 }
 
 }  // namespace

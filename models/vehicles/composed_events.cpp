@@ -43,19 +43,19 @@ double ComposedVehicle::start_value(const BoundSource& s,
 
 std::vector<VehicleEvent> ComposedVehicle::vehicle_events(
     const Perturbations& perturbations) const {
-  // Unperturbed, the numbers are those the loader read (and checked).
+  // Unperturbed, the models as loaded (which the loader checked the numbers at).
   const bool perturbed = std::any_of(perturbations.begin(), perturbations.end(),
                                      [](const auto& p) { return p != nullptr; });
   std::vector<std::vector<double>> values;
   if (perturbed) values = evaluate_at_start(perturbations);
-  const auto number = [&](const BoundSource& s, double loaded) {
-    return perturbed && s.bound() ? start_value(s, &values) : loaded;
+  const auto number = [&](const BoundSource& s) {
+    return start_value(s, perturbed ? &values : nullptr);
   };
   std::vector<VehicleEvent> out;
   for (const Event& e : events_) {
     VehicleEvent ve;
     ve.name = e.name;
-    const double threshold = number(e.threshold, e.threshold_si);
+    const double threshold = number(e.threshold);
     if (e.has_trigger_g) {
       if (e.on_time) {
         ve.g = [threshold](double t, std::span<const double>) { return t - threshold; };
@@ -68,11 +68,11 @@ std::vector<VehicleEvent> ComposedVehicle::vehicle_events(
       ve.values_si.push_back(threshold);
     }
     ve.then = e.then;
-    ve.then_delay_s = number(e.then_delay, e.then_delay_s);
+    ve.then_delay_s = number(e.then_delay);
     ve.values_si.push_back(ve.then_delay_s);
     std::vector<double> set(e.changes.size());
     for (std::size_t k = 0; k < set.size(); ++k) {
-      set[k] = number(e.changes[k].source, e.changes[k].value_si);
+      set[k] = number(e.changes[k].source);
     }
     ve.values_si.insert(ve.values_si.end(), set.begin(), set.end());
     ve.apply = [this, &e, set](double, std::span<double> x, std::span<double> p) {

@@ -621,7 +621,7 @@ void ComposedLoader::load_trigger(const SpecEvent& se, ComposedVehicle::Event& e
   check_dimension(r, d, se.when.line, "the trigger's " + left);
   mark_used(r);
   e.threshold = r;
-  e.threshold_si = load_value(r, se.when.line);
+  (void)load_value(r, se.when.line);  // refuses a signal, which has no value at the start
 }
 
 void ComposedLoader::load_follower(const SpecEvent& se, std::size_t slot_of_se,
@@ -638,8 +638,7 @@ void ComposedLoader::load_follower(const SpecEvent& se, std::size_t slot_of_se,
   const BoundSource d = resolve(se.delay.source, se.delay.line, true, UnitDimension::time);
   check_dimension(d, UnitDimension::time, se.delay.line, "delay");
   before.then_delay = d;
-  before.then_delay_s = load_value(d, se.delay.line);
-  if (!(before.then_delay_s >= 0.0)) fail(se.delay.line, "delay must not be negative");
+  if (!(load_value(d, se.delay.line) >= 0.0)) fail(se.delay.line, "delay must not be negative");
 }
 
 ComposedVehicle::Change ComposedLoader::load_change(const SpecWire& s) {
@@ -659,10 +658,10 @@ ComposedVehicle::Change ComposedLoader::load_change(const SpecWire& s) {
   check_dimension(value, u.dimension, s.line, s.target);
   mark_used(value);
   c.source = value;
-  c.value_si = load_value(value, s.line);
+  const double value_si = load_value(value, s.line);
   if (!c.state) {
     try {
-      v_.check_parameter(c.index, c.value_si);
+      v_.check_parameter(c.index, value_si);
     } catch (const std::invalid_argument& ex) {
       fail(s.line, ex.what());
     }

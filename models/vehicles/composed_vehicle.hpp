@@ -182,13 +182,13 @@ class ComposedVehicle : public VehicleBase<ComposedVehicle> {
     std::vector<double> allowed_si;
     std::optional<double> min_si, max_si;
   };
-  // An event's numbers are read from their sources at the vehicle's start: the *_si values
-  // as loaded, and again through a run's perturbations (vehicle_events).
+  // An event's numbers are read from their sources at the vehicle's start, through a run's
+  // perturbations (vehicle_events): a threshold, the delay of the event it schedules (unbound:
+  // none), the values it sets.
   struct Change {
     bool state = true;
     std::size_t index = 0;
     BoundSource source;
-    double value_si = 0.0;
   };
   struct Event {
     std::string name;
@@ -196,11 +196,9 @@ class ComposedVehicle : public VehicleBase<ComposedVehicle> {
     bool on_time = false;
     std::size_t state = 0;
     BoundSource threshold;
-    double threshold_si = 0.0;
     int direction = 0;
     std::string then;
     BoundSource then_delay;
-    double then_delay_s = 0.0;
     std::vector<Change> changes;
     std::string note;
   };

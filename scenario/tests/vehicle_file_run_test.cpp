@@ -14,54 +14,12 @@
 #include "scenario/scenario_builder.hpp"
 #include "simulator/output_columns.hpp"
 #include "simulator/run.hpp"
+#include "tests/support/lag_vehicle.hpp"
 #include "tests/support/methods.hpp"
 
 namespace gnomon::runner {
 namespace {
 namespace fs = std::filesystem;
-
-const char* kLaw = R"(<?xml version="1.0"?>
-<DAVEfunc xmlns="http://daveml.org/2010/DAVEML">
-  <fileHeader name="lag"/>
-  <variableDef name="command" varID="u" units="nd"><isInput/></variableDef>
-  <variableDef name="lagState" varID="x" units="nd"><isInput/><isState/></variableDef>
-  <variableDef name="lagRate" varID="xdot" units="nd">
-    <calculation><math><apply><divide/><apply><minus/><ci>u</ci><ci>x</ci></apply><cn>2</cn>
-    </apply></math></calculation>
-    <isOutput/><isStateDeriv/>
-  </variableDef>
-</DAVEfunc>
-)";
-
-const char* kVehicle = R"([vehicle]
-name = lag
-[model law]
-file = lag.dml
-input.command = parameter.command
-input.lagState = state.lag
-[model inertia]
-file = cannonball_inertia.dml
-[parameter command]
-initial = 0.5
-[state lag]
-rate = law.lagRate
-[columns]
-lag = state.lag
-)";
-
-const char* kCase = R"([case]
-title = a lag law on a falling sphere
-end_time_s = 4
-[initial]
-latitude_deg = 0
-longitude_deg = 0
-altitude_ft = 30000
-[vehicle]
-file = lag.vehicle
-[event step]
-time_s = 2
-command = 1
-)";
 
 class VehicleFileRun : public ::testing::TestWithParam<solvers::Method> {
  protected:
@@ -69,9 +27,10 @@ class VehicleFileRun : public ::testing::TestWithParam<solvers::Method> {
     dir_ = fs::temp_directory_path() / ("gnomon_vehicle_file_run_" + std::to_string(::getpid()) +
                                         "_" + test::method_test_name(GetParam()));
     fs::create_directories(dir_);
-    std::ofstream(dir_ / "lag.dml") << kLaw;
-    std::ofstream(dir_ / "lag.vehicle") << kVehicle;
-    std::ofstream(dir_ / "lag.case") << kCase;
+    std::ofstream(dir_ / "lag.dml") << testing_support::kLagLaw;
+    std::ofstream(dir_ / "lag.vehicle") << testing_support::kLagVehicle;
+    std::ofstream(dir_ / "lag.case") << testing_support::lag_case(
+        "a lag law on a falling sphere", "[event step]\ntime_s = 2\ncommand = 1\n");
   }
   void TearDown() override {
     std::error_code ec;
