@@ -164,6 +164,7 @@ ReverseProducts::ReverseProducts(const GradientProblem& problem)
   ya_.resize(n_);
   yd_.resize(n_);
   cols_.resize(runner::nasa_columns().size());
+  extras_.resize(simulator::num_output_columns(*sc_.vehicle) - cols_.size());
   fa_.resize(n_);
   fb_.resize(n_);
   row_a_.resize(simulator::num_output_columns(vehicle));
@@ -371,8 +372,8 @@ void ReverseProducts::tap_pass(double t, std::span<const double> y, std::uint32_
     ya_[k].derivatives() = Derivatives::Zero(width_);
   }
   eom::derivatives<AD>(sc_.environment, *sc_.vehicle, run_, t, ya_, yd_, snap_ad_);
-  if (column) runner::fill_nasa_columns<AD>(t, snap_ad_, cols_);
   tap_.recording = false;
+  if (column) fill_columns(t);
   // The next passes carry as many directions as this one had seeds (an evaluation seeds the
   // same variables every time), within one AD value's capacity.
   width_ = std::clamp<std::uint32_t>(static_cast<std::uint32_t>(tap_.seeds.size()), 1, kWindow);
@@ -445,7 +446,6 @@ double ReverseProducts::column(double t, std::span<const double> y, std::size_t 
     std::fill(dc_dy.begin(), dc_dy.end(), 0.0);
     return t;
   }
-  if (c >= cols_.size()) return extra_column(t, y, c, dc_dy, out);
   double value = 0.0;
   for (std::size_t first = 0; first < n_; first += kWindow) {
     const std::size_t width = std::min<std::size_t>(kWindow, n_ - first);
@@ -457,9 +457,9 @@ double ReverseProducts::column(double t, std::span<const double> y, std::size_t 
       }
     }
     eom::derivatives<AD>(sc_.environment, *sc_.vehicle, run_, t, ya_, yd_, snap_ad_);
-    runner::fill_nasa_columns<AD>(t, snap_ad_, cols_);
-    value = cols_[c].value();
-    const auto& d = cols_[c].derivatives();
+    fill_columns(t);
+    value = column_of_pass(c).value();
+    const auto& d = column_of_pass(c).derivatives();
     for (std::size_t jj = 0; jj < width; ++jj) {
       dc_dy[first + jj] =
           d.size() > static_cast<Eigen::Index>(jj) ? d[static_cast<Eigen::Index>(jj)] : 0.0;
@@ -478,7 +478,7 @@ void ReverseProducts::add_column_parameter_terms(double t, std::span<const doubl
       const auto seeds = static_cast<std::uint32_t>(tap_.seeds.size());
       const std::uint32_t window = tap_.window_size;
       const std::uint32_t end = std::min(seeds, w0 + window);
-      const auto& d = cols_[c].derivatives();
+      const auto& d = column_of_pass(c).derivatives();
       for (std::uint32_t k = w0; k < end; ++k) {
         const auto at = static_cast<Eigen::Index>(k - w0);
         if (d.size() > at) scatter(k, d[at], out);
@@ -504,36 +504,9 @@ void ReverseProducts::add_case_column_terms(double t, std::span<const double> y,
   }
 }
 
-double ReverseProducts::extra_column(double t, std::span<const double> y, std::size_t c,
-                                     std::span<double> dc_dy, std::span<double> out) {
-  const auto row_at = [&](const models::VehicleRunState& run, std::span<const double> ys) {
-    simulator::output_row(sc_.environment, *sc_.vehicle, run, t, ys, row_a_, ydot_row_);
-    return row_a_[c];
-  };
-  const double value = row_at(run_, y);
-  std::vector<double> ys(y.begin(), y.end());
-  for (std::size_t k = 0; k < n_; ++k) {
-    const double e = 1e-5 * (k < 3 ? 1e4 : std::max(std::abs(y[k]), 1.0));
-    ys[k] = y[k] + e;
-    const double a = row_at(run_, ys);
-    ys[k] = y[k] - e;
-    const double b = row_at(run_, ys);
-    ys[k] = y[k];
-    dc_dy[k] = (a - b) / (2.0 * e);
-  }
-  for (std::size_t i = 0; i < problem_.names.size(); ++i) {
-    if (!problem_.is_dml[i]) continue;
-    const DmlParameter& d = problem_.dml[problem_.where[i]];
-    const auto offset_row = [&](double offset) {
-      models::VehicleRunState r =
-          sc_.vehicle->make_run_state(run_.parameters, offset_perturbations(sc_, d, offset));
-      return row_at(r, y);
-    };
-    out[i] += (offset_row(d.step) - offset_row(-d.step)) / (2.0 * d.step);
-  }
-  // The differenced DAVE-ML parameters are among those above.
-  add_case_column_terms(t, y, c, false, out);
-  return value;
+void ReverseProducts::fill_columns(double t) {
+  runner::fill_nasa_columns<AD>(t, snap_ad_, cols_);
+  sc_.vehicle->extra_columns_of_pass(snap_ad_.condition, std::span<AD>(extras_));
 }
 
 double ReverseProducts::column_rate(double t, std::span<const double> y, std::size_t c) {

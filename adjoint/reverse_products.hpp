@@ -68,8 +68,8 @@ class ReverseProducts {
                    std::span<double> out) {
     return column(t, y, problem_.objective.column, dc_dy, out);
   }
-  // The same for any column of gnomon run (the time column: t, no derivatives; a vehicle's
-  // column by central differences, extra_column).
+  // The same for any column of gnomon run (the time column: t, no derivatives), the vehicle's
+  // own columns by AD as NASA's.
   double column(double t, std::span<const double> y, std::size_t c, std::span<double> dc_dy,
                 std::span<double> out);
   // d(column c)/dt along the trajectory at (t, y): central differences over t +- e, y +- e f.
@@ -153,12 +153,12 @@ class ReverseProducts {
   // DAVE-ML ones too), between their perturbed run states.
   void add_case_column_terms(double t, std::span<const double> y, std::size_t c, bool with_dml,
                              std::span<double> out);
-  // A vehicle's column (Vehicle::extra_columns, double only) at (t, y): dc/dy by central
-  // differences component by component (steps 1e-5 of each one's size, the ECEF position's
-  // taken as 1e4 m), its explicit derivative by the DAVE-ML parameters between run states with
-  // their offsets +-step, by case parameters as for every column.
-  double extra_column(double t, std::span<const double> y, std::size_t c, std::span<double> dc_dy,
-                      std::span<double> out);
+  // The columns of the AD pass just made (snap_ad_): NASA's into cols_, the vehicle's own into
+  // extras_ (Vehicle::extra_columns_of_pass); column c of them.
+  void fill_columns(double t);
+  const AD& column_of_pass(std::size_t c) const {
+    return c < cols_.size() ? cols_[c] : extras_[c - cols_.size()];
+  }
   void begin_noting();
   void end_noting();
 
@@ -194,7 +194,7 @@ class ReverseProducts {
   void seed_tangents(std::size_t width);
   eom::JacobianScratch jac_scratch_;
 
-  std::vector<AD> ya_, yd_, cols_;
+  std::vector<AD> ya_, yd_, cols_, extras_;
   eom::Snapshot<AD> snap_ad_;
   eom::Snapshot<double> snap_;
   std::vector<double> fa_, fb_, row_a_, row_b_, ydot_row_;

@@ -55,7 +55,6 @@ Tangent::Tangent(const Problem& problem, const models::VehicleRunState& run)
   }
   seed_dml_offsets(problem);
   ptan_.d.assign(slots * static_cast<std::size_t>(kMaxDerivatives), 0.0);
-  row_run_ = vehicle.make_run_state(sc_.vehicle_parameters, sc_.dml_perturbations);
   ya_.resize(n_);
   yd_.resize(n_);
   fa_.resize(n_);
@@ -66,6 +65,7 @@ Tangent::Tangent(const Problem& problem, const models::VehicleRunState& run)
   row_b_.resize(columns_);
   ydot_row_.resize(n_);
   cols_ad_.resize(runner::nasa_columns().size());
+  extras_ad_.resize(columns_ - cols_ad_.size());
   s_last_.resize(n_ * params_.size());
   s_row_.resize(n_ * params_.size());
 }
@@ -236,11 +236,13 @@ void Tangent::row_tangent(double t, std::span<const double> y, std::span<const d
                [&](std::size_t jj, std::size_t k) { return s[(first + jj) * n_ + k]; });
     forward_seeds(first, width, true);
     eom::derivatives<AD>(sc_.environment, *sc_.vehicle, run_, t, ya_, yd_, snap_ad_);
+    runner::fill_nasa_columns<AD>(t, snap_ad_, cols_ad_);
+    // The vehicle's own columns, from the same pass.
+    sc_.vehicle->extra_columns_of_pass(snap_ad_.condition, std::span<AD>(extras_ad_));
     forward_seeds(first, width, false);
     ptan_.width = 0;
-    runner::fill_nasa_columns<AD>(t, snap_ad_, cols_ad_);
-    for (std::size_t c = 0; c < nasa; ++c) {
-      const auto& d = cols_ad_[c].derivatives();
+    for (std::size_t c = 0; c < columns_; ++c) {
+      const auto& d = c < nasa ? cols_ad_[c].derivatives() : extras_ad_[c - nasa].derivatives();
       for (std::size_t jj = 0; jj < width; ++jj) {
         drow[(first + jj) * columns_ + c] = d.size() == 0 ? 0.0 : d[static_cast<Eigen::Index>(jj)];
       }
@@ -248,71 +250,12 @@ void Tangent::row_tangent(double t, std::span<const double> y, std::span<const d
   }
   for (std::size_t j = 0; j < np; ++j) {
     Param& p = params_[j];
-    const std::span<const double> sj = s.subspan(j * n_, n_);
-    if (columns_ > nasa) extra_tangent(t, y, sj, p, drow.subspan(j * columns_, columns_));
-    // A seeded offset's AD pass gave the NASA columns their explicit derivative; the
-    // vehicle's own columns are double-only.
-    if (!p.rhs_by_differences() && !(p.seeded && columns_ > nasa)) continue;
+    if (!p.rhs_by_differences()) continue;
     row_side(p, p.plus, +1.0, t, y, row_a_);
     row_side(p, p.minus, -1.0, t, y, row_b_);
-    for (std::size_t c = p.seeded ? nasa : 0; c < columns_; ++c) {
+    for (std::size_t c = 0; c < columns_; ++c) {
       drow[j * columns_ + c] += (row_a_[c] - row_b_[c]) / (2.0 * p.h);
     }
-  }
-}
-
-// The extras are double-only (Vehicle::extra_columns): central differences along s_j and, for a
-// parameter AD differentiates, along its dparam in the run's parameters. The direction is split
-// in two blocks differenced apart, the position and the rest (the other states and the
-// parameters), each with the step that moves none of its components by more than 1e-5 of its
-// size (O(e^2) error near 1e-10 of the column). One step for both would be set by the largest
-// ratio, and where the position's part of s_j is small (just after a command changes) it would
-// move the position by less than 1e-6 m, where its rounding in ECEF (1e-9 m) spoils the
-// position's share of the derivative (the altitude error an autopilot feeds back) to 1e-3.
-void Tangent::extra_tangent(double t, std::span<const double> y, std::span<const double> sj,
-                            const Param& p, std::span<double> drow) {
-  for (std::size_t c = cols_ad_.size(); c < columns_; ++c) drow[c] = 0.0;
-  for (const bool position : {true, false}) {
-    const bool parameters = !position && p.by_ad;
-    const double ratio = block_ratio(position, parameters, y, sj, p);
-    if (ratio > 0.0) difference_block(position, parameters, 1e-5 / ratio, t, y, sj, p, drow);
-  }
-}
-
-// The largest |direction| / size over the block's components (the position's size taken as
-// 1e4 m, not its ECEF magnitude), and over the run parameters when they move with the block.
-double Tangent::block_ratio(bool position, bool parameters, std::span<const double> y,
-                            std::span<const double> sj, const Param& p) const {
-  double ratio = 0.0;
-  for (std::size_t k = position ? 0 : 3; k < (position ? 3 : n_); ++k) {
-    const double size = position ? 1e4 : std::max(std::abs(y[k]), 1.0);
-    ratio = std::max(ratio, std::abs(sj[k]) / size);
-  }
-  if (!parameters) return ratio;
-  for (std::size_t k = 0; k < run_.parameters.size(); ++k) {
-    ratio = std::max(ratio, std::abs(p.dparam[k]) / std::max(std::abs(run_.parameters[k]), 1.0));
-  }
-  return ratio;
-}
-
-// Adds the central difference of the extra columns along the block's part of s_j (and dparam)
-// with step e.
-void Tangent::difference_block(bool position, bool parameters, double e, double t,
-                               std::span<const double> y, std::span<const double> sj,
-                               const Param& p, std::span<double> drow) {
-  const auto at = [&](double sign, std::span<double> ys, std::span<double> row) {
-    for (std::size_t k = 0; k < n_; ++k) {
-      ys[k] = y[k] + ((k < 3) == position ? sign * e * sj[k] : 0.0);
-    }
-    for (std::size_t k = 0; k < row_run_.parameters.size(); ++k) {
-      row_run_.parameters[k] = run_.parameters[k] + (parameters ? sign * e * p.dparam[k] : 0.0);
-    }
-    simulator::output_row(sc_.environment, *sc_.vehicle, row_run_, t, ys, row, ydot_row_);
-  };
-  at(+1.0, ya_plus_, row_a_);
-  at(-1.0, ya_minus_, row_b_);
-  for (std::size_t c = cols_ad_.size(); c < columns_; ++c) {
-    drow[c] += (row_a_[c] - row_b_[c]) / (2.0 * e);
   }
 }
 

@@ -107,18 +107,12 @@ class Tangent {
   void row_side(Param& p, Side& side, double sign, double t, std::span<const double> y,
                 std::span<double> row);
 
-  // d(row)/dp_j at (t, y) along the sensitivities S (s[j * n + k]): the NASA columns by AD,
-  // the vehicle's extra columns by differences along s_j scaled to the state, and the explicit
-  // dependence on p by differences between the perturbed scenarios at the same state.
+  // d(row)/dp_j at (t, y) along the sensitivities S (s[j * n + k]): every column by AD (the
+  // NASA columns and the vehicle's own, with the parameters' tangents and the offsets' seeds),
+  // and the explicit dependence on the parameters AD does not reach by differences between
+  // the perturbed scenarios at the same state.
   void row_tangent(double t, std::span<const double> y, std::span<const double> s,
                    std::span<double> drow);
-  void extra_tangent(double t, std::span<const double> y, std::span<const double> sj,
-                     const Param& p, std::span<double> drow);
-  double block_ratio(bool position, bool parameters, std::span<const double> y,
-                     std::span<const double> sj, const Param& p) const;
-  void difference_block(bool position, bool parameters, double e, double t,
-                        std::span<const double> y, std::span<const double> sj, const Param& p,
-                        std::span<double> drow);
   // The largest step e such that e |s_j| stays 1e-7 of every component's own size.
   double direction_step(std::span<const double> y, std::span<const double> v) const;
 
@@ -145,7 +139,7 @@ class Tangent {
   std::map<std::string, std::vector<double>> event_dtau_;
 
   // Work space, sized once.
-  std::vector<AD> ya_, yd_, cols_ad_;
+  std::vector<AD> ya_, yd_, cols_ad_, extras_ad_;
   models::ParameterTangents ptan_;
   // By model slot; the perturbations the nominal run's state is given (attach) point into it,
   // so its size is fixed in the constructor.
@@ -154,7 +148,6 @@ class Tangent {
   void seed_dml_offsets(const Problem& problem);
   // The forward seeds on for an AD pass over parameters [first, first + width), off after.
   void forward_seeds(std::size_t first, std::size_t width, bool active);
-  models::VehicleRunState row_run_;  // the extras' differences along s_j and dparam_j
   eom::Snapshot<AD> snap_ad_;
   eom::Snapshot<double> snap_;
   std::vector<double> fa_, fb_, ya_plus_, ya_minus_, row_a_, row_b_, ydot_row_;

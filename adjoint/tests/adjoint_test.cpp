@@ -404,9 +404,9 @@ TEST(AdjointGradient, Case17AcrossBurnoutAndStagingMatchesForwardSensitivities) 
 
 // DAVE-ML parameters of case 17 across stage-1 burnout (its time moves with the stage-1 thrust
 // and Isp, through the fuel flow) and staging: the propulsion model's constants (the tap seeds
-// them), an aero table's points, the inertia model's constants. The vehicle's event functions
-// and maps read no perturbation (their thresholds and values are taken when the vehicle
-// loads), so the jumps carry no term by these parameters beyond the adjoint's own.
+// them), an aero table's points, the inertia model's constants. The stage-1 capacity also moves
+// the burnout's threshold, which the vehicle's events read through the run's perturbations: its
+// jump carries g_p and h_p (ReverseProducts::find_event_params).
 TEST(AdjointGradient, Case17DmlParametersAcrossEventsMatchForwardSensitivities) {
   expect_case17_matches_forward(
       {"twostage_prop:stg1maxThrust", "twostage_prop:stg1isp", "twostage_aero:CD_table_def[5]",
@@ -415,9 +415,9 @@ TEST(AdjointGradient, Case17DmlParametersAcrossEventsMatchForwardSensitivities) 
       {"altitudeMsl_m@190", "bodyAngularRateWrtEi_rad_s_Pitch@100"});
 }
 
-// The vehicle file's own columns (double only: the adjoint differences them at the objective's
-// time): the mass after stage 2's burn, the stage-2 fuel used while it burns and the thrust then,
-// which the stage-2 thrust constant sets directly (an explicit derivative of 1).
+// The vehicle file's own columns (read from the AD passes at the objective's time, as NASA's):
+// the mass after stage 2's burn, the stage-2 fuel used while it burns and the thrust then, which
+// the stage-2 thrust constant sets directly (an explicit derivative of 1).
 TEST(AdjointGradient, Case17VehicleColumnsMatchForwardSensitivities) {
   expect_case17_matches_forward(
       {"twostage_prop:stg1maxThrust", "twostage_prop:stg2maxThrust",

@@ -438,6 +438,23 @@ void ComposedVehicle::extra_columns(const FlightCondition<double>& fc,
   loads.vehicle_state_rates = scratch.rates;
   compute(fc, loads);
   Work<double> w{&scratch.values, fc.vehicle_states, fc.run->parameters, &fc, 0};
+  read_columns(w, values);
+}
+
+void ComposedVehicle::extra_columns_of_pass(const FlightCondition<AD>& fc,
+                                            std::span<AD> values) const {
+  auto& scratch = static_cast<ComposedScratch&>(*fc.run->scratch);
+  Work<AD> w{&scratch.ad_values,
+             fc.vehicle_states,
+             fc.run->parameters,
+             &fc,
+             fc.position.altitude_m.derivatives().size(),
+             fc.run};
+  read_columns(w, values);
+}
+
+template <class T>
+void ComposedVehicle::read_columns(const Work<T>& w, std::span<T> values) const {
   for (std::size_t i = 0; i < columns_.size(); ++i)
     values[i] = read(columns_[i].source, w) / columns_[i].unit_factor;
 }

@@ -117,6 +117,7 @@ class ComposedVehicle : public VehicleBase<ComposedVehicle> {
   void prepare_run(VehicleRunState& run) const override;
   std::vector<std::string> extra_column_names() const override;
   void extra_columns(const FlightCondition<double>& fc, std::span<double> values) const override;
+  void extra_columns_of_pass(const FlightCondition<AD>& fc, std::span<AD> values) const override;
 
   TrimDeclaration trim_declaration() const override { return trim_; }
   std::vector<LinearInput> linear_inputs() const override { return linear_inputs_; }
@@ -225,6 +226,8 @@ class ComposedVehicle : public VehicleBase<ComposedVehicle> {
   void feed_inputs(const BoundModel& bm, std::vector<T>& v, const Work<T>& w) const;
   template <class T>
   MassProperties<T> read_mass(const Work<T>& w) const;
+  template <class T>
+  void read_columns(const Work<T>& w, std::span<T> values) const;
   template <class T>
   Vec3<T> cm_shift(std::span<const T> states, const VehicleRunState& run) const;
   std::string event_note(const Event& e, std::span<const double> before,

@@ -285,6 +285,14 @@ class Vehicle {
   virtual std::vector<std::string> extra_column_names() const { return {}; }
   virtual void extra_columns(const FlightCondition<double>& /*fc*/,
                              std::span<double> /*values*/) const {}
+  // The same in AD, as the AD pass of loads() that made fc left them (nothing is evaluated
+  // again, so an adjoint tap or forward seeds see each model once): the rows' derivatives of
+  // forward sensitivities and the adjoint's objective are exact for these columns too. A
+  // vehicle with extra columns overrides both.
+  virtual void extra_columns_of_pass(const FlightCondition<AD>& /*fc*/,
+                                     std::span<AD> values) const {
+    if (!values.empty()) throw std::logic_error(name() + ": its columns have no AD evaluation");
+  }
 };
 
 // Implements both virtual overloads from one member template `compute<T>(fc, out)`.

@@ -97,6 +97,8 @@ void expect_default_within(const std::string& case_id, const std::vector<runner:
   ASSERT_EQ(by_default.derivatives.size(), tighter.derivatives.size());
   const std::vector<Worst> w = worst_differences(p, tighter, by_default);
   for (std::size_t j = 0; j < params.size(); ++j) {
+    std::printf("%s: d(%s)/d(%s) differs by %.2g of its scale\n", case_id.c_str(),
+                w[j].column.c_str(), params[j].c_str(), w[j].ratio);
     EXPECT_LE(w[j].ratio, allowed)
         << case_id << ": d(" << w[j].column << ")/d(" << params[j] << ")";
   }
@@ -107,7 +109,8 @@ TEST(SensitivityTolerances, DefaultAgreesWithTighterOnCase17) {
 }
 
 // 1e-6, the accuracy the sensitivities claim: the worst, the aileron by the CG as the inertia
-// model's DAVE-ML constant (F16_inertia:vrsPositionOfCM), is 7.4e-7.
+// model's DAVE-ML constant (F16_inertia:vrsPositionOfCM), is 9.3e-8 (7.4e-7 while the vehicle's
+// own columns were differenced along the sensitivities rather than taken by AD).
 TEST(SensitivityTolerances, DefaultAgreesWithTighterOnCase13p1) {
   expect_default_within("atmos_13p1", case13p1_base(), case13p1_parameters(), 1e-6);
 }

@@ -176,6 +176,26 @@ TEST(ComposedVehicle, ExtraColumnsReadQuantitiesAndStates) {
   EXPECT_EQ(cols[1], 0.25);
 }
 
+// The columns as an AD pass of loads() left them: the double columns' values, and the
+// derivatives the pass carried (thrust = 1000 x through the law, the state itself).
+TEST(ComposedVehicle, ExtraColumnsOfAnAdPassCarryItsDerivatives) {
+  const TempDir dir("gnomon_composed");
+  const ComposedVehicle v(lag_vehicle(dir));
+  const VehicleRunState run = v.make_run_state();
+  const std::array<AD, 1> x = {AD(0.25, 1, 0)};
+  std::array<AD, 1> rates;
+  VehicleLoads<AD> out;
+  out.vehicle_state_rates = rates;
+  const auto fc = still<AD>(x, run, ad_constant(0.0, 1));
+  v.loads(fc, out);
+  std::array<AD, 2> cols;
+  v.extra_columns_of_pass(fc, cols);
+  EXPECT_DOUBLE_EQ(cols[0].value(), 250.0);
+  EXPECT_DOUBLE_EQ(cols[0].derivatives()[0], 1000.0);
+  EXPECT_EQ(cols[1].value(), 0.25);
+  EXPECT_EQ(cols[1].derivatives()[0], 1.0);
+}
+
 TEST(ComposedVehicle, DoubleLoadsAllocateNothing) {
   const TempDir dir("gnomon_composed");
   const ComposedVehicle v(lag_vehicle(dir));
