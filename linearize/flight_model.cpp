@@ -1,6 +1,7 @@
 #include "linearize/flight_model.hpp"
 
 #include <algorithm>
+#include <type_traits>
 #include <utility>
 
 #include "simulator/output_columns.hpp"
@@ -40,7 +41,7 @@ FlightModel::FlightModel(const eom::Environment& env,
       run_(vehicle_->make_run_state(std::move(parameters), std::move(perturbations))) {}
 
 std::size_t FlightModel::num_columns() const {
-  return runner::nasa_columns().size();
+  return runner::nasa_columns().size() + vehicle_->extra_column_names().size();
 }
 
 std::vector<NamedQuantity> FlightModel::state_names() const {
@@ -60,7 +61,14 @@ void FlightModel::evaluate_t(std::span<const T> x, std::span<const T> u, std::sp
   eom::derivatives<T>(env_, *vehicle_, run_, t_s_, y, ydot, s);
   const std::vector<T> rates = flight_state_rates<T>(env_.planet, t_s_, y, ydot);
   std::copy(rates.begin(), rates.end(), xdot.begin());
-  if (!columns.empty()) runner::fill_nasa_columns(t_s_, s, columns);
+  if (columns.empty()) return;
+  const std::size_t nasa = runner::nasa_columns().size();
+  runner::fill_nasa_columns(t_s_, s, columns.first(nasa));
+  if constexpr (std::is_same_v<T, double>) {
+    vehicle_->extra_columns(s.condition, columns.subspan(nasa));
+  } else {
+    vehicle_->extra_columns_of_pass(s.condition, columns.subspan(nasa));
+  }
 }
 
 void FlightModel::evaluate(std::span<const double> x, std::span<const double> u,

@@ -1,8 +1,9 @@
 #pragma once
-// The nonlinear model a linearisation is taken of: x' = F(x, u) and the NASA output columns
-// z = H(x, u), in the flight states of linearize/flight_states.hpp, at a fixed time and with a
-// fixed set of vehicle parameters (commands, modes, trim feed-forwards). Evaluated in double
-// (the finite-difference checks and the responses) and in AD (the exact Jacobian).
+// The nonlinear model a linearisation is taken of: x' = F(x, u) and the output columns of
+// gnomon run z = H(x, u) (NASA's and the vehicle's own), in the flight states of
+// linearize/flight_states.hpp, at a fixed time and with a fixed set of vehicle parameters
+// (commands, modes, trim feed-forwards). Evaluated in double (the finite-difference checks and the
+// responses) and in AD (the exact Jacobian).
 #include <cstddef>
 #include <memory>
 #include <span>
@@ -27,7 +28,8 @@ class FlightModel {
 
   std::size_t num_states() const { return kFlightStates + vehicle_->num_vehicle_states(); }
   std::size_t num_inputs() const { return vehicle_->linear_inputs().size(); }
-  // The NASA columns of simulator/output_columns.hpp, SI.
+  // The NASA columns of simulator/output_columns.hpp (SI), then the vehicle's own (in the
+  // units their names carry).
   std::size_t num_columns() const;
   double t_s() const { return t_s_; }
   const eom::Environment& environment() const { return env_; }

@@ -67,7 +67,9 @@ std::string column_unit(const std::string& name) {
   return rest;
 }
 
-std::optional<OutputRow> column_output(const std::string& name, Eigen::Index nx) {
+// A NASA column (either unit system) or one of the vehicle's own, in the unit its name carries.
+std::optional<OutputRow> column_output(const std::string& name, Eigen::Index nx,
+                                       const std::vector<std::string>& extras) {
   const auto& cols = runner::nasa_columns();
   for (std::size_t i = 1; i < cols.size(); ++i) {  // not "time"
     const bool nasa = cols[i].nasa_name == name;
@@ -77,12 +79,18 @@ std::optional<OutputRow> column_output(const std::string& name, Eigen::Index nx)
                        nasa ? 1.0 / cols[i].si_per_nasa : 1.0};
     }
   }
+  for (std::size_t i = 0; i < extras.size(); ++i) {
+    if (extras[i] == name) {
+      return OutputRow{{name, column_unit(name)}, nx + static_cast<Eigen::Index>(cols.size() + i)};
+    }
+  }
   return std::nullopt;
 }
 
 std::vector<OutputRow> pick_outputs(const std::vector<NamedQuantity>& states,
                                     const std::vector<std::size_t>& kept_states,
-                                    const std::vector<std::string>& wanted) {
+                                    const std::vector<std::string>& wanted,
+                                    const std::vector<std::string>& extras) {
   std::vector<OutputRow> rows;
   const auto nx = static_cast<Eigen::Index>(states.size());
   if (wanted.empty()) {
@@ -92,7 +100,7 @@ std::vector<OutputRow> pick_outputs(const std::vector<NamedQuantity>& states,
   for (const auto& w : wanted) {
     if (const auto k = find_name(states, w)) {
       rows.push_back({states[*k], static_cast<Eigen::Index>(*k)});
-    } else if (const auto c = column_output(w, nx)) {
+    } else if (const auto c = column_output(w, nx, extras)) {
       rows.push_back(*c);
     } else {
       throw std::invalid_argument("--outputs: unknown output \"" + w +
@@ -136,7 +144,8 @@ LinearModel linearize(const FlightModel& model, const OperatingPoint& point, con
   for (const auto& in : model.vehicle().linear_inputs()) inputs.push_back({in.name, in.unit});
   const std::vector<std::size_t> xs = pick(states, sel.states, "--states", "state");
   const std::vector<std::size_t> us = pick(inputs, sel.inputs, "--inputs", "input");
-  const std::vector<OutputRow> zs = pick_outputs(states, xs, sel.outputs);
+  const std::vector<OutputRow> zs =
+      pick_outputs(states, xs, sel.outputs, model.vehicle().extra_column_names());
 
   const std::vector<double> x0 = flight_states_at(model, point);
   const std::vector<double> u0(inputs.size(), 0.0);

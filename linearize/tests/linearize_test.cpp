@@ -9,6 +9,7 @@
 #include "linearize/linear_model.hpp"
 #include "linearize/response.hpp"
 #include "scenario/scenario_builder.hpp"
+#include "simulator/output_columns.hpp"
 
 namespace gnomon::linearize {
 namespace {
@@ -92,6 +93,38 @@ TEST(Linearize, OutputColumnJacobianMatchesCentralDifferences) {
   const auto nx = static_cast<Eigen::Index>(x0.size());
   // Every column but time (row nx), whose derivative is zero by construction.
   expect_agree(exact, fd, nx + 1, static_cast<Eigen::Index>(c.model.num_columns()) - 1);
+}
+
+// The vehicle's own columns (surface deflections, throttle) are outputs too. In case 11 the
+// laws are off and they are constants; in case 13.1 at its trim the SAS and autopilot move them
+// with the state, and their rows are checked against central differences as NASA's.
+TEST(Linearize, TheVehicleColumnsJacobianMatchesCentralDifferences) {
+  const simulator::Scenario sc = runner::load_case("atmos_13p1");
+  const OperatingPoint point = operating_point(sc, 0.0);
+  const FlightModel model{sc.environment, sc.vehicle, point.t_s, point.parameters,
+                          sc.dml_perturbations};
+  const std::vector<double> x0 = flight_states_at(model, point);
+  const std::vector<double> u0(model.num_inputs(), 0.0);
+  const Eigen::MatrixXd exact = model.jacobian(x0, u0);
+  const Eigen::MatrixXd fd = finite_differences(model, x0, u0);
+  const auto nasa = static_cast<Eigen::Index>(runner::nasa_columns().size());
+  const auto extras = static_cast<Eigen::Index>(model.num_columns()) - nasa;
+  ASSERT_EQ(extras, 4);
+  const Eigen::Index first = static_cast<Eigen::Index>(x0.size()) + nasa;
+  // The elevator follows the altitude (the autopilot's error) and the pitch rate (the SAS).
+  EXPECT_GT(std::abs(exact(first, kAltitude)), 1.0);
+  EXPECT_GT(std::abs(exact(first, kQ)), 1.0);
+  expect_agree(exact, fd, first, extras);
+
+  Selection sel;
+  sel.outputs = {"elevatorDeflection_deg", "throttle_pct"};
+  const LinearModel lm = linearize(model, point, sel);
+  ASSERT_EQ(lm.C.rows(), 2);
+  EXPECT_EQ(lm.outputs[0].unit, "deg");
+  EXPECT_EQ(lm.C(0, kQ), exact(first, kQ));
+  std::vector<double> xdot(x0.size()), cols(model.num_columns());
+  model.evaluate(x0, u0, xdot, cols);
+  EXPECT_EQ(lm.z0[1], cols[static_cast<std::size_t>(nasa + 3)]);
 }
 
 // h' = -v_D = u sin(theta) - v sin(phi) cos(theta) - w cos(phi) cos(theta); theta' = q cos(phi)
