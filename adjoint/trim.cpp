@@ -3,77 +3,26 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <tuple>
 
 #include "adjoint/reverse_products.hpp"
-#include "models/trim/level_flight.hpp"
-#include "scenario/steady_trim.hpp"
+#include "scenario/trim_tangent.hpp"
 
 namespace gnomon::adjoint {
 
 namespace {
 
-// One trim as the term needs it: its unknowns z at the solution, the scenario z' would have
-// built had the trim stopped there, and its residual R(z, p) at z with a run's perturbations.
-struct TrimForm {
-  std::vector<std::string> names;
-  Eigen::VectorXd z;
-  std::function<simulator::Scenario(const Eigen::VectorXd&)> scenario_at;
-  std::function<Eigen::VectorXd(const models::Perturbations&)> residual;
-  std::function<Eigen::MatrixXd()> jacobian;  // R_z at z
-};
-
-TrimForm level_form(const simulator::Scenario& sc) {
-  const simulator::TrimResult& t = *sc.trim;
-  TrimForm f;
-  f.names = {"pitch", t.control_names.at(0), t.control_names.at(1)};
-  f.z = Eigen::Vector3d(t.pitch_rad, t.controls.at(0), t.controls.at(1));
-  // The pitch, the controls and the [trim] result parameters read at x's state.
-  f.scenario_at = [&sc](const Eigen::VectorXd& x) {
-    simulator::Scenario s = sc;
-    s.initial.euler_rad[1] = x[0];
-    s.vehicle_parameters =
-        trim::level_trim_parameters(sc.environment, *sc.vehicle, sc.vehicle_parameters, sc.initial,
-                                    Eigen::Vector3d(x), sc.dml_perturbations);
-    return s;
-  };
-  const Eigen::Vector3d z(f.z);
-  f.residual = [&sc, z](const models::Perturbations& per) {
-    return Eigen::VectorXd(trim::evaluate_level_trim(sc.environment, *sc.vehicle,
-                                                     sc.vehicle_parameters, sc.initial, z, per)
-                               .residual);
-  };
-  f.jacobian = [&sc, z] {
-    return Eigen::MatrixXd(trim::evaluate_level_trim(sc.environment, *sc.vehicle,
-                                                     sc.vehicle_parameters, sc.initial, z,
-                                                     sc.dml_perturbations)
-                               .jacobian);
-  };
-  return f;
-}
-
-TrimForm steady_form(const simulator::Scenario& sc) {
-  TrimForm f;
-  f.names = sc.steady_trim->unknown_names;
-  f.z = runner::steady_unknowns(sc);
-  f.scenario_at = [&sc](const Eigen::VectorXd& x) {
-    simulator::Scenario s = sc;
-    runner::set_steady_unknowns(s, x);
-    return s;
-  };
-  f.residual = [&sc](const models::Perturbations& per) { return runner::steady_residual(sc, per); };
-  f.jacobian = [&sc] { return runner::steady_jacobian(sc); };
-  return f;
-}
+using runner::TrimForm;
 
 TrimForm form_of(const GradientProblem& p) {
-  if (p.nominal.trim) return level_form(p.nominal);
-  if (p.nominal.steady_trim) return steady_form(p.nominal);
-  throw std::logic_error("adjoint: the trim's term for " + p.nominal.id + ", which does not trim");
+  if (!p.nominal.trim && !p.nominal.steady_trim) {
+    throw std::logic_error("adjoint: the trim's term for " + p.nominal.id +
+                           ", which does not trim");
+  }
+  return runner::trim_form(p.nominal);
 }
 
 }  // namespace
@@ -140,7 +89,8 @@ GradientProblem with_trim_unknowns(const GradientProblem& problem) {
     ext.is_dml.push_back(false);
     ext.where.push_back(cp.parameters.size());
     cp.parameters.push_back(par);
-    cp.perturbed.push_back({form.scenario_at(plus), form.scenario_at(minus)});
+    cp.perturbed.push_back({form.scenario_at(plus, sc.dml_perturbations),
+                            form.scenario_at(minus, sc.dml_perturbations)});
   }
   return ext;
 }

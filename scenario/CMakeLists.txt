@@ -10,6 +10,7 @@ add_library(gnomon_scenario STATIC
   scenario_builder.cpp
   file_vehicle_builder.cpp
   steady_trim.cpp
+  trim_tangent.cpp
   validate_case.cpp
   vehicle_builders.cpp
   vehicle_check.cpp

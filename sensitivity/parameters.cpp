@@ -10,6 +10,7 @@
 #include "montecarlo/dispersion.hpp"
 #include "scenario/case_file.hpp"
 #include "scenario/scenario_builder.hpp"
+#include "scenario/trim_tangent.hpp"
 
 namespace gnomon::sensitivity {
 
@@ -61,37 +62,30 @@ montecarlo::DispersionSpec resolve_one(const std::string& case_path,
   }
 }
 
-// A DAVE-ML offset of a case trimmed for steady flight: two scenarios re-trimmed at p +- h
-// would difference trims, whose last Newton step's residual, divided by h, makes their steady
-// flight drift apart in time (the Navion's bank at 30 s by Clda: 2.7e-5 off,
-// docs/sensitivity.md). So they are the nominal with the offset, not re-trimmed (no trim to
-// fail), their state and run parameters on the trim's tangent, z* +- h dz/dp with dz/dp =
-// -(R_z^T R_z)^-1 R_z^T R_p at the nominal solution z* (R_p the residual's central difference
-// between the two offsets, exact for a residual linear in them), which the central difference
-// of the scenarios then gives exactly.
+// A DAVE-ML offset of a trimmed case: two scenarios trimmed again at p +- h would difference
+// trims, whose last Newton step's residual, divided by h, is noise in the derivative (the
+// Navion's bank at 30 s by Clda: 2.7e-5 off; case 13.1's pitching moment at t = 0 by the CG
+// moved by 1e-5 of itself with the step, docs/sensitivity.md). So they are the nominal with the
+// offset, not trimmed again (no trim to fail), their state and run parameters on the trim's
+// tangent, z* +- h dz/dp (runner::trim_tangent at the nominal solution z*), which the central
+// difference of the scenarios then gives exactly.
 PerturbedScenarios on_trim_tangent(const simulator::Scenario& nominal, const std::string& name,
                                    double h) {
   const runner::DmlTarget target = runner::find_dml_parameter(*nominal.vehicle, name);
-  PerturbedScenarios ps{nominal, nominal};
-  ps.plus.dml_perturbations =
+  const models::Perturbations plus =
       runner::with_offset(*nominal.vehicle, nominal.dml_perturbations, target, h);
-  ps.minus.dml_perturbations =
+  const models::Perturbations minus =
       runner::with_offset(*nominal.vehicle, nominal.dml_perturbations, target, -h);
-  const Eigen::VectorXd r_p = (runner::steady_residual(nominal, ps.plus.dml_perturbations) -
-                               runner::steady_residual(nominal, ps.minus.dml_perturbations)) /
-                              (2.0 * h);
-  const Eigen::VectorXd dz = -runner::steady_jacobian(nominal).colPivHouseholderQr().solve(r_p);
-  const Eigen::VectorXd z = runner::steady_unknowns(nominal);
-  runner::set_steady_unknowns(ps.plus, z + h * dz);
-  runner::set_steady_unknowns(ps.minus, z - h * dz);
-  return ps;
+  const runner::TrimForm form = runner::trim_form(nominal);
+  const Eigen::VectorXd dz = runner::trim_tangent(form, plus, minus, h);
+  return {form.scenario_at(form.z + h * dz, plus), form.scenario_at(form.z - h * dz, minus)};
 }
 
 }  // namespace
 
 Problem make_problem(const std::string& case_path, const std::vector<runner::Override>& base,
                      const std::vector<std::string>& names, const ScenarioFinish& finish,
-                     double relative_step) {
+                     double relative_step, bool retrim) {
   if (names.empty()) throw std::invalid_argument("--param: give at least one parameter");
   const montecarlo::ScenarioFactory factory =
       montecarlo::case_scenario_factory(case_path, base, finish);
@@ -122,7 +116,7 @@ Problem make_problem(const std::string& case_path, const std::vector<runner::Ove
       }
     };
     PerturbedScenarios ps =
-        p.nominal.steady_trim && runner::is_dml_parameter(name)
+        (p.nominal.trim || p.nominal.steady_trim) && runner::is_dml_parameter(name) && !retrim
             ? on_trim_tangent(p.nominal, name, par.step)
             : PerturbedScenarios{build(par.nominal + par.step), build(par.nominal - par.step)};
     if (ps.plus.time_events.size() != p.nominal.time_events.size() ||

@@ -63,7 +63,7 @@ struct Problem {
   // The sensitivities' local errors in the integrator's step-size control, with tolerances
   // this factor looser than the state's (relative rtol x factor, absolute atol x factor /
   // max(|p_j|, 1)): at 10 case 17's sensitivities stay within 1e-7 of a run at factor 0.1 (case
-  // 13.1's within 7.4e-7) and case 13.1 takes 30 % fewer steps (docs/sensitivity.md, Cost;
+  // 13.1's within 1e-7) and case 13.1 takes 25 % fewer steps (docs/sensitivity.md, Cost;
   // error_control_test.cpp).
   bool error_control = true;
   double tolerance_factor = 10.0;
@@ -72,9 +72,11 @@ struct Problem {
 // Reads the case with `base` overrides, checks the names and builds the scenarios. Throws
 // std::invalid_argument "--param NAME: what is wrong" for a name that is unknown, not a number
 // or cannot be differentiated (solver and output settings, the turbulence noise), and
-// runner::CaseError for a bad case file.
+// runner::CaseError for a bad case file. A DAVE-ML offset of a trimmed case puts its perturbed
+// scenarios on the trim's tangent (not solved again); with `retrim` they are trimmed again at
+// p +- h like every other parameter's (whole-run differences, the checks' reference).
 Problem make_problem(const std::string& case_path, const std::vector<runner::Override>& base,
                      const std::vector<std::string>& names, const ScenarioFinish& finish = {},
-                     double relative_step = kRelativeStep);
+                     double relative_step = kRelativeStep, bool retrim = false);
 
 }  // namespace gnomon::sensitivity

@@ -107,7 +107,7 @@ inline FdRuns fd_runs(const std::string& path, const std::vector<runner::Overrid
   // offsets).
   const double scale = one.parameters[0].scale;
   const auto at = [&](double step) {
-    return make_problem(path, base, {p.name}, finish, step / scale);
+    return make_problem(path, base, {p.name}, finish, step / scale, true);
   };
   const Problem h = at(p.step), h2 = at(2.0 * p.step), h3 = at(3.0 * p.step);
   const double r = first_row_step_ratio;
