@@ -115,19 +115,27 @@ TEST(ComposedVehicle, ControlLawStateJoinsTheIntegratedState) {
   EXPECT_DOUBLE_EQ(out.mass_kg, 14.59390293720636);  // 1 slug (cannonball_inertia.dml)
 }
 
-TEST(ComposedVehicle, TheAdJacobianSeesTheControlLawState) {
-  const TempDir dir("gnomon_composed");
-  const ComposedVehicle v(lag_vehicle(dir));
+// One AD pass of loads() at the lag state x, differentiated by it (one direction).
+struct AdPass {
+  explicit AdPass(double x0) : x{AD(x0, 1, 0)} {
+    out.vehicle_state_rates = rates;
+    v.loads(fc, out);
+  }
+  const TempDir dir{"gnomon_composed"};
+  const ComposedVehicle v{lag_vehicle(dir)};
   const VehicleRunState run = v.make_run_state();
-  const std::array<AD, 1> x = {AD(0.2, 1, 0)};
+  const std::array<AD, 1> x;
+  const FlightCondition<AD> fc = still<AD>(x, run, ad_constant(0.0, 1));
   std::array<AD, 1> rates;
   VehicleLoads<AD> out;
-  out.vehicle_state_rates = rates;
-  v.loads(still<AD>(x, run, ad_constant(0.0, 1)), out);
-  EXPECT_DOUBLE_EQ(rates[0].value(), 0.15);
-  EXPECT_DOUBLE_EQ(rates[0].derivatives()[0], -0.5);  // d/dx of (u - x) / 2
-  EXPECT_DOUBLE_EQ(out.propulsive_force_N.x().derivatives()[0], 1000.0);
-  EXPECT_DOUBLE_EQ(out.mass_kg.derivatives()[0], 0.0);
+};
+
+TEST(ComposedVehicle, TheAdJacobianSeesTheControlLawState) {
+  const AdPass pass(0.2);
+  EXPECT_DOUBLE_EQ(pass.rates[0].value(), 0.15);
+  EXPECT_DOUBLE_EQ(pass.rates[0].derivatives()[0], -0.5);  // d/dx of (u - x) / 2
+  EXPECT_DOUBLE_EQ(pass.out.propulsive_force_N.x().derivatives()[0], 1000.0);
+  EXPECT_DOUBLE_EQ(pass.out.mass_kg.derivatives()[0], 0.0);
 }
 
 TEST(ComposedVehicle, ParametersSwitchAndCommandTheLaw) {
@@ -179,17 +187,9 @@ TEST(ComposedVehicle, ExtraColumnsReadQuantitiesAndStates) {
 // The columns as an AD pass of loads() left them: the double columns' values, and the
 // derivatives the pass carried (thrust = 1000 x through the law, the state itself).
 TEST(ComposedVehicle, ExtraColumnsOfAnAdPassCarryItsDerivatives) {
-  const TempDir dir("gnomon_composed");
-  const ComposedVehicle v(lag_vehicle(dir));
-  const VehicleRunState run = v.make_run_state();
-  const std::array<AD, 1> x = {AD(0.25, 1, 0)};
-  std::array<AD, 1> rates;
-  VehicleLoads<AD> out;
-  out.vehicle_state_rates = rates;
-  const auto fc = still<AD>(x, run, ad_constant(0.0, 1));
-  v.loads(fc, out);
+  const AdPass pass(0.25);
   std::array<AD, 2> cols;
-  v.extra_columns_of_pass(fc, cols);
+  pass.v.extra_columns_of_pass(pass.fc, cols);
   EXPECT_DOUBLE_EQ(cols[0].value(), 250.0);
   EXPECT_DOUBLE_EQ(cols[0].derivatives()[0], 1000.0);
   EXPECT_EQ(cols[1].value(), 0.25);
