@@ -16,8 +16,8 @@ using Values = std::span<const std::string_view>;
 // Allowed values. Each list is the one its reader accepts; case_schema_test.cpp parses a case
 // with every value, so a list that names a value the reader refuses fails there.
 constexpr std::string_view kTrueFalse[] = {"true", "false"};
-constexpr std::string_view kMethods[] = {"cvode-bdf",     "cvode-adams", "arkode-erk",
-                                         "arkode-esdirk", "ida",         "radau5"};
+constexpr std::string_view kMethods[] = {
+    "cvode-bdf", "cvode-adams", "arkode-erk", "arkode-esdirk", "ida", "radau5", "erk-compensated"};
 constexpr std::string_view kRateFrames[] = {"eci", "ecef", "ned", "wander_azimuth"};
 constexpr std::string_view kAtmospheres[] = {"us1976", "exponential", "table", "none"};
 constexpr std::string_view kTurbulenceModels[] = {"dryden", "none"};

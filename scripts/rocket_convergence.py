@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """How far case 17's 200 s state moves with the integrator and the tolerance, and why.
 
-Runs atmos_17 with every integrator at rtol 1e-9 to 1e-12 and prints, for each run, the 200 s
+Runs atmos_17 with the six integrators of SUNDIALS and Radau IIA (not erk-compensated, an
+explicit method for the sensitivity checks' fixed-step references) at rtol 1e-9 to 1e-12 and prints, for each run, the 200 s
 altitude, speed and pitch minus the reference (the median of the six integrators at rtol 1e-12),
 and the pitch-rate error in the coast (t = 120 s, after the air has thinned out and before
 stage 2 lights). No participant is involved.

@@ -20,5 +20,8 @@ std::unique_ptr<Integrator> make_ida_integrator(const IntegratorOptions& options
 // Gnomon's own 3-stage Radau IIA.
 std::unique_ptr<Integrator> make_radau5_integrator(const IntegratorOptions& options,
                                                    const OdeSystem& system);
+// Gnomon's own explicit Runge-Kutta on an ARKODE ERK table, with compensated summation.
+std::unique_ptr<Integrator> make_erk_compensated_integrator(const IntegratorOptions& options,
+                                                            const OdeSystem& system);
 
 }  // namespace gnomon::solvers

@@ -74,7 +74,15 @@ struct OdeSystem {
 
 // The methods of the registry (solvers/registry.hpp), which holds each one's name,
 // capabilities and factory.
-enum class Method { cvode_bdf, cvode_adams, arkode_erk, arkode_esdirk, ida, radau5 };
+enum class Method {
+  cvode_bdf,
+  cvode_adams,
+  arkode_erk,
+  arkode_esdirk,
+  ida,
+  radau5,
+  erk_compensated
+};
 enum class LinearSolver { dense, klu };
 enum class JacobianKind { ad, fd };
 
@@ -85,7 +93,8 @@ struct CvodeOptions {
 };
 
 struct ArkodeOptions {
-  // Butcher table by SUNDIALS name, e.g. "ARKODE_DORMAND_PRINCE_7_4_5" (arkode-erk) or
+  // Butcher table by SUNDIALS name, e.g. "ARKODE_DORMAND_PRINCE_7_4_5" (arkode-erk and
+  // erk-compensated, which reads its table here too) or
   // "ARKODE_ESDIRK547L2SA_7_4_5" (arkode-esdirk). Empty: that default.
   std::string table;
   // arkode-esdirk only: Newton matrix re-formed every this many steps, Newton iterations per

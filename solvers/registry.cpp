@@ -18,7 +18,7 @@ constexpr std::span<const LinearSolver> kNoLinearSolver{};
 constexpr std::span<const JacobianKind> kNoJacobian{};
 
 // One entry per method, in the order of Method (method_info indexes by it).
-const std::array<MethodInfo, 6> kRegistry = {{
+const std::array<MethodInfo, 7> kRegistry = {{
     {Method::cvode_bdf, "cvode-bdf", "CVODE BDF, orders 1-5, variable step (stiff)", Family::cvode,
      false, false, true, true, DenseOutput::step_order, kDirectSolvers, kJacobians,
      make_cvode_integrator},
@@ -39,6 +39,11 @@ const std::array<MethodInfo, 6> kRegistry = {{
     {Method::radau5, "radau5", "Radau IIA, 3 stages, order 5 (L-stable), adaptive or fixed step",
      Family::radau5, true, false, true, false, DenseOutput::below_step_order, kDirectSolvers,
      kJacobians, make_radau5_integrator},
+    {Method::erk_compensated, "erk-compensated",
+     "Explicit Runge-Kutta on an ARKODE ERK table (default Dormand-Prince 5(4)) with compensated "
+     "summation of the state, adaptive or fixed step (Gnomon's own)",
+     Family::erk, true, false, true, false, DenseOutput::below_step_order, kNoLinearSolver,
+     kNoJacobian, make_erk_compensated_integrator},
 }};
 
 std::string format_number(double x) {

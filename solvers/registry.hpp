@@ -11,7 +11,7 @@
 
 namespace gnomon::solvers {
 
-enum class Family { cvode, arkode, ida, radau5 };
+enum class Family { cvode, arkode, ida, radau5, erk };
 
 // How good the method's output between steps is.
 enum class DenseOutput {

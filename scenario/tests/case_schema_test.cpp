@@ -98,6 +98,7 @@ TEST(CaseSchema, ListsOnlyWhatTheReadersRead) {
       {"atmos_01", {{"solver.method", "arkode-esdirk"}, {"solver.atol", "1e-8"}}},
       {"atmos_01", {{"solver.method", "ida"}}},
       {"atmos_01", {{"solver.method", "radau5"}}},
+      {"atmos_01", {{"solver.method", "erk-compensated"}}},
       {"atmos_01", {{"solver.method", "cvode-adams"}}},
       {"atmos_01",
        {{"environment.atmosphere", "us1976"}, {"environment.temperature_offset_K", "15"}}},
@@ -436,7 +437,7 @@ TEST(CaseSchema, AnOverrideIsCheckedAsTheFilesOwnValues) {
         std::string(e.what()),
         path +
             ": solver.method = rk4: \"rk4\" is not one of cvode-bdf, cvode-adams, arkode-erk, "
-            "arkode-esdirk, ida, radau5");
+            "arkode-esdirk, ida, radau5, erk-compensated");
   }
 }
 

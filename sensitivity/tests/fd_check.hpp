@@ -30,7 +30,7 @@ inline simulator::Scenario tight(simulator::Scenario sc, double rtol) {
 // steps, state events are found by root finding, and the grid restarts at each.
 inline constexpr const char* kReferenceTable = "ARKODE_FEHLBERG_13_7_8";
 inline simulator::Scenario fixed_step(simulator::Scenario sc, double step_s) {
-  sc.solver.method = solvers::Method::arkode_erk;
+  sc.solver.method = solvers::Method::erk_compensated;
   sc.solver.fixed_step_s = step_s;
   sc.solver.max_step_s = 0.0;
   sc.solver.arkode.table = kReferenceTable;

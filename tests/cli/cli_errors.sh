@@ -8,7 +8,7 @@ expect_fail 2 '--units' -- run atmos_01 --units imperial
 expect_fail 2 '--rtol must be a positive number' -- run atmos_01 --rtol 0
 expect_fail 2 '--rtol must be a positive number' -- run atmos_01 --rtol nan
 expect_fail 2 'more than 1e9 steps' -- run atmos_01 --solver arkode-erk --dt 1e-12
-expect_fail 2 '^gnomon run: --dt: cvode-bdf chooses its own steps; a fixed step needs --solver arkode-erk or arkode-esdirk or radau5$' -- run atmos_01 --dt 0.1
+expect_fail 2 '^gnomon run: --dt: cvode-bdf chooses its own steps; a fixed step needs --solver arkode-erk or arkode-esdirk or radau5 or erk-compensated$' -- run atmos_01 --dt 0.1
 
 # The sphere dropped past the ground: CVODE's step collapses ("t + h = t") before it fails.
 # SUNDIALS' warnings are counted into the one error line, never printed raw.

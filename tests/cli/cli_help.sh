@@ -37,7 +37,7 @@ printf "${good}coast_time_s = 3\n" > other_type.case
 expect_fail 2 'other_type.case:12: coast_time_s: not a key for .*vehicles/brick.vehicle \(name, MODEL_model, MODEL_override\)$' \
   -- run other_type.case
 printf "${good}[solver]\nmethod = rk4\n" > method.case
-expect_fail 2 'method.case:13: method: "rk4" is not one of cvode-bdf, cvode-adams, arkode-erk, arkode-esdirk, ida, radau5$' \
+expect_fail 2 'method.case:13: method: "rk4" is not one of cvode-bdf, cvode-adams, arkode-erk, arkode-esdirk, ida, radau5, erk-compensated$' \
   -- run method.case
 printf "${good}[solvers]\n" > section.case
 expect_fail 2 'section.case:12: \[solvers\]: unknown section \(known: \[case\], \[initial\],' \

@@ -1,6 +1,6 @@
 // Issue 12, item 5(b): case 17 judged by its own convergence, not by a participant. Across
-// rtol 1e-10 to 1e-12 and all six integrators, the 200 s altitude, speed and pitch of atmos_17
-// stay within 0.1 m, 2e-3 m/s and 5e-5 deg of one another (max - min over all 18 runs). The
+// rtol 1e-10 to 1e-12 and every registered integrator, the 200 s altitude, speed and pitch of
+// atmos_17 stay within 0.1 m, 2e-3 m/s and 5e-5 deg of one another (max - min over all runs). The
 // README quotes the spreads this test records. The issue asks this from rtol 1e-9, where the
 // 200 s altitude still carries about a decimetre of integration error (the pitch rate left by
 // the stage-1 burn, amplified by the stage-2 burn): scripts/rocket_convergence.py measures it
@@ -45,14 +45,14 @@ TEST(RocketConvergence, FinalStateAgreesAcrossToleranceAndIntegrators) {
       ++runs;
     }
   }
-  EXPECT_EQ(runs, 18);
+  EXPECT_EQ(runs, 3 * static_cast<int>(test::all_methods().size()));
   RecordProperty("altitude_spread_m", std::to_string(altitude_m.spread()));
   RecordProperty("speed_spread_m_s", std::to_string(speed_m_s.spread()));
   RecordProperty("pitch_spread_deg", std::to_string(pitch_deg.spread()));
   std::printf(
-      "atmos_17 at 200 s over 6 integrators x rtol 1e-10..1e-12: altitude %.3g m, "
+      "atmos_17 at 200 s over %zu integrators x rtol 1e-10..1e-12: altitude %.3g m, "
       "speed %.3g m/s, pitch %.3g deg\n",
-      altitude_m.spread(), speed_m_s.spread(), pitch_deg.spread());
+      test::all_methods().size(), altitude_m.spread(), speed_m_s.spread(), pitch_deg.spread());
   EXPECT_LE(altitude_m.spread(), 0.1);
   EXPECT_LE(speed_m_s.spread(), 2e-3);
   EXPECT_LE(pitch_deg.spread(), 5e-5);
