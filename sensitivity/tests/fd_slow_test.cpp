@@ -121,11 +121,12 @@ TEST(SensitivityFdSlow, Case09) {
 // depend on the distance to the event; on a fixed grid those rows are bitwise the same in every
 // run, so the command time takes a small step (5 ms) and the sixth-order differences, which the
 // row 0.1 s after the event needs (docs/sensitivity.md, Checks). Fails today in the command
-// time's columns after the event and the centre of gravity's pitching moment (docs, Checks),
-// by what the reference's own noise explains: it grows with the grid's number of steps (the
-// command time's and the CG's worst at steps of 2.5e-4, 1e-3 and 5e-3 s: 27.6 and 406, 10.2
-// and 94, 4.3 and 48.5 times the allowance; at 1e-2 s the command time's 5 ms step is shorter
-// than a grid step, 97, and at 2e-2 s the explicit method is unstable).
+// time's columns after the event (4.2 times the allowance) and the centre of gravity's
+// pitching moment (43.9), by what the reference's own noise explains (docs, Checks). With
+// ERKStep's plain sums instead of erk-compensated it was 10.2 and 94, and grew with the grid's
+// number of steps (27.6 and 406 at steps of 2.5e-4 s, 4.3 and 48.5 at 5e-3 s; at 1e-2 s the
+// command time's 5 ms step is shorter than a grid step, and at 2e-2 s the explicit method is
+// unstable); what remains is in the runs as flown in double precision at any grid.
 FdCheck check_13p1() {
   return {"atmos_13p1",
           {{"initial.altitude_ft", 0.3},
