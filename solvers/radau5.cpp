@@ -7,12 +7,11 @@
 #include <complex>
 #include <limits>
 #include <optional>
-#include <sstream>
 
 #include "solvers/adapters.hpp"
+#include "solvers/own_integrator.hpp"
 #include "solvers/radau5_dense_output.hpp"
 #include "solvers/radau5_linear.hpp"
-#include "solvers/radau5_roots.hpp"
 #include "solvers/radau5_tableau.hpp"
 
 namespace gnomon::solvers {
@@ -28,14 +27,6 @@ constexpr double kMaxGrowth = 8.0;           // h_new <= 8 h
 constexpr double kKeepJacobianTheta = 1e-3;  // contraction below which J is not refreshed
 constexpr double kKeepStepLow = 1.0;         // h_new / h in [1, 1.2]: keep h and the LU
 constexpr double kKeepStepHigh = 1.2;
-constexpr double kRootTolerance = 1e-12;  // seconds
-
-std::string fmt(double x) {
-  std::ostringstream s;
-  s.precision(12);
-  s << x;
-  return s.str();
-}
 
 struct NewtonResult {
   bool converged = false;
@@ -43,24 +34,16 @@ struct NewtonResult {
   double step_factor = 0.5;  // on failure: the next h relative to this one
 };
 
-class Radau5Integrator final : public Integrator {
+class Radau5Integrator final : public OwnIntegrator {
  public:
   Radau5Integrator(const IntegratorOptions& options, const OdeSystem& system)
-      : opt_(options), sys_(system), n_(static_cast<int>(system.size)), tab_(radau5::tableau()) {
-    if (!sys_.rhs) throw SolverError("radau5: the system has no right-hand side");
-    if (n_ <= 0) throw SolverError("radau5: the system has no states");
-    if (!(opt_.rtol > 0.0) || !(opt_.atol >= 0.0)) {
-      throw SolverError("radau5: rtol must be > 0 and atol >= 0");
-    }
+      : OwnIntegrator("radau5", options, system), tab_(radau5::tableau()) {
     const Radau5Options& r5 = opt_.radau5;
     if (r5.max_newton_iters < 1 || r5.max_newton_iters_fixed_step < 1 ||
         !(r5.safety_factor > 0.0 && r5.safety_factor <= 1.0)) {
       throw SolverError(
           "radau5: Radau5Options needs max_newton_iters >= 1, max_newton_iters_fixed_step >= 1 "
           "and safety_factor in (0, 1]");
-    }
-    if (sys_.quaternion_offset >= 0 && sys_.quaternion_offset + 4 > n_) {
-      throw SolverError("radau5: quaternion_offset beyond the state vector");
     }
     // The embedded estimate is of order 3 while the method is of order 5; Hairer & Wanner map
     // the user's tolerance onto the estimate so that the delivered global error tracks it.
@@ -71,106 +54,18 @@ class Radau5Integrator final : public Integrator {
     linear_ = opt_.linear_solver == LinearSolver::klu
                   ? radau5::make_klu_stage_solver(n_, sys_.sparsity)
                   : radau5::make_dense_stage_solver(n_);
-    y_.resize(n_);
     f0_.resize(n_);
     jac_.resize(n_, n_);
     for (auto* v : {&z1_, &z2_, &z3_, &w1_, &w2_, &w3_, &f1_, &f2_, &f3_, &g3_, &scale_, &tmp_}) {
       v->resize(n_);
     }
-    g_cursor_.resize(sys_.num_roots);
-    g_end_.resize(sys_.num_roots);
-  }
-
-  std::string name() const override { return "radau5"; }
-
-  void initialize(double t0, std::span<const double> y0) override { restart(t0, y0); }
-
-  void reinitialize(double t, std::span<const double> y) override {
-    has_stop_ = false;
-    restart(t, y);
-  }
-
-  void set_stop_time(double t_stop) override {
-    // Behind the last step's end but not behind the last output is fine: the stop is then
-    // reached by interpolation and no further step is taken.
-    if (t_stop < t_cursor_) {
-      throw SolverError("radau5: stop time " + fmt(t_stop) +
-                        " is behind the current time t = " + fmt(t_cursor_));
-    }
-    t_stop_ = t_stop;
-    has_stop_ = true;
-  }
-
-  IntegratorStats stats() const override { return stats_; }
-
-  AdvanceResult advance(double t_out, std::span<double> y_out) override {
-    if (!initialized_) throw SolverError("radau5: advance() before initialize()");
-    if (y_out.size() != static_cast<std::size_t>(n_)) {
-      throw SolverError("radau5: output state has the wrong size");
-    }
-    if (t_out < t_cursor_) {
-      throw SolverError("radau5: t_out = " + fmt(t_out) +
-                        " is behind the current time t = " + fmt(t_cursor_));
-    }
-    const double target = has_stop_ ? std::min(t_out, t_stop_) : t_out;
-    long steps = 0;
-    for (;;) {
-      const double b = std::min(t_, target);
-      if (sys_.num_roots > 0 && b > t_cursor_) {
-        if (auto hit = find_root(b)) return finish_at_root(*hit, y_out);
-      }
-      t_cursor_ = std::max(t_cursor_, b);
-      if (t_ >= target) return finish_at(target, y_out);
-      if (++steps > opt_.max_steps) {
-        throw SolverError("radau5: more than max_steps = " + std::to_string(opt_.max_steps) +
-                          " steps before t = " + fmt(t_out) + ", reached t = " + fmt(t_));
-      }
-      step();
-    }
-  }
-
-  AdvanceResult step(std::span<double> y_out) override {
-    if (!initialized_) throw SolverError("radau5: step() before initialize()");
-    if (!has_stop_) throw SolverError("radau5: step() needs a stop time");
-    if (y_out.size() != static_cast<std::size_t>(n_)) {
-      throw SolverError("radau5: output state has the wrong size");
-    }
-    // A root returned inside the last step: search the rest of that step before a new one.
-    if (t_cursor_ < t_) return finish_step(y_out);
-    if (t_ >= t_stop_) return finish_at(t_stop_, y_out);
-    step();
-    return finish_step(y_out);
-  }
-
-  void dense_output(double t, std::span<double> y_out) override {
-    if (!initialized_) throw SolverError("radau5: dense_output() before initialize()");
-    if (t == t_ || !dense_.valid()) {
-      for (int i = 0; i < n_; ++i) y_out[i] = y_[i];
-    } else {
-      dense_.evaluate(t, tmp_);
-      for (int i = 0; i < n_; ++i) y_out[i] = tmp_[i];
-    }
-    track_quaternion(y_out);
   }
 
  private:
-  // The first root in (t_cursor_, t_], or the end of the step.
-  AdvanceResult finish_step(std::span<double> y_out) {
-    if (sys_.num_roots > 0) {
-      if (auto hit = find_root(t_)) return finish_at_root(*hit, y_out);
-    }
-    return finish_at(t_, y_out);
-  }
-
   // ---- restart and output -------------------------------------------------------------------
 
-  void restart(double t, std::span<const double> y) {
-    if (y.size() != static_cast<std::size_t>(n_)) {
-      throw SolverError("radau5: initial state has the wrong size");
-    }
-    t_ = t;
-    t_cursor_ = t;
-    for (int i = 0; i < n_; ++i) y_[i] = y[i];
+  void restart(double t, std::span<const double> y) override {
+    start(t, y);
     dense_.invalidate();
     first_step_ = true;
     last_rejected_ = false;
@@ -181,79 +76,24 @@ class Radau5Integrator final : public Integrator {
     theta_ = 1.0;
     eval_rhs(t_, y_, f0_, "right-hand side at the initial state");
     h_ = opt_.fixed_step_s > 0.0 ? opt_.fixed_step_s : initial_step();
-    if (sys_.num_roots > 0) eval_roots(t_, y_, g_cursor_);
-    initialized_ = true;
   }
 
-  AdvanceResult finish_at(double t, std::span<double> y_out) {
+  void interpolate(double t, Eigen::VectorXd& y) override {
     if (t == t_ || !dense_.valid()) {
-      for (int i = 0; i < n_; ++i) y_out[i] = y_[i];
+      y = y_;
     } else {
-      dense_.evaluate(t, tmp_);
-      for (int i = 0; i < n_; ++i) y_out[i] = tmp_[i];
+      dense_.evaluate(t, y);
     }
-    t_cursor_ = t;
-    track_quaternion(y_out);
-    AdvanceResult r;
-    r.t = t;
-    r.roots.assign(sys_.num_roots, 0);
-    return r;
-  }
-
-  AdvanceResult finish_at_root(const radau5::RootHit& hit, std::span<double> y_out) {
-    dense_.evaluate(hit.t, tmp_);
-    for (int i = 0; i < n_; ++i) y_out[i] = tmp_[i];
-    t_cursor_ = hit.t;
-    for (std::size_t i = 0; i < sys_.num_roots; ++i) g_cursor_[i] = hit.g[i];
-    track_quaternion(y_out);
-    AdvanceResult r;
-    r.t = hit.t;
-    r.root_found = true;
-    r.roots = hit.crossings;
-    return r;
-  }
-
-  void track_quaternion(std::span<const double> y) {
-    const int k = sys_.quaternion_offset;
-    if (k < 0) return;
-    const double norm =
-        std::sqrt(y[k] * y[k] + y[k + 1] * y[k + 1] + y[k + 2] * y[k + 2] + y[k + 3] * y[k + 3]);
-    stats_.max_quaternion_norm_error =
-        std::max(stats_.max_quaternion_norm_error, std::abs(norm - 1.0));
-  }
-
-  // ---- root finding on the collocation polynomial ---------------------------------------------
-
-  std::optional<radau5::RootHit> find_root(double b) {
-    dense_.evaluate(b, tmp_);
-    if (b == t_) tmp_ = y_;
-    eval_roots(b, tmp_, g_end_);
-    Eigen::VectorXd y_at(n_);
-    auto g_at = [&](double t, std::span<double> g) {
-      dense_.evaluate(t, y_at);
-      eval_roots(t, y_at, g);
-    };
-    const double tol = std::max(kRootTolerance, 4.0 * kEps * std::abs(b));
-    auto hit = radau5::locate_earliest_root(t_cursor_, g_cursor_, b, g_end_, sys_.root_directions,
-                                            g_at, tol);
-    if (!hit) {
-      // Keep the cursor's signs current so a crossing is always measured from the last point
-      // inspected, not from where the search once started.
-      for (std::size_t i = 0; i < sys_.num_roots; ++i) {
-        if (g_end_[i] != 0.0 || g_cursor_[i] == 0.0) g_cursor_[i] = g_end_[i];
-      }
-    }
-    return hit;
   }
 
   // ---- one accepted step ----------------------------------------------------------------------
 
-  void step() {
+  void take_step() override {
     const bool fixed = opt_.fixed_step_s > 0.0;
     for (;;) {
       const double h = limit_step(h_);
       if (h <= 16.0 * kEps * std::max(1.0, std::abs(t_))) {
-        throw SolverError("radau5: step size " + fmt(h) + " too small at t = " + fmt(t_));
+        throw error("step size " + fmt(h) + " too small at t = " + fmt(t_));
       }
       if (need_jacobian_) evaluate_jacobian();
       if (h != factored_h_ && !factor(h)) {
@@ -330,8 +170,8 @@ class Radau5Integrator final : public Integrator {
   // Never step past the stop time, and do not leave a sliver before it.
   double limit_step(double h) const {
     if (opt_.max_step_s > 0.0 && opt_.fixed_step_s <= 0.0) h = std::min(h, opt_.max_step_s);
-    if (!has_stop_) return h;
-    const double remaining = t_stop_ - t_;
+    if (!has_stop()) return h;
+    const double remaining = stop_time() - t_;
     const double slack = opt_.fixed_step_s > 0.0 ? 1e-8 : 0.05;
     return remaining <= h * (1.0 + slack) ? remaining : h;
   }
@@ -339,8 +179,8 @@ class Radau5Integrator final : public Integrator {
   void accept(double h) {
     ++stats_.steps;
     dense_.set(t_, h, y_, z1_, z2_, z3_);
-    const bool at_stop = has_stop_ && h == t_stop_ - t_;
-    t_ = at_stop ? t_stop_ : t_ + h;
+    const bool at_stop = has_stop() && h == stop_time() - t_;
+    t_ = at_stop ? stop_time() : t_ + h;
     y_ += z3_;  // stiffly accurate: the last stage is the step's result
     eval_rhs(t_, y_, f0_, "right-hand side at the accepted state");
     first_step_ = false;
@@ -349,9 +189,8 @@ class Radau5Integrator final : public Integrator {
   }
 
   [[noreturn]] void throw_fixed_newton_failure(double h) const {
-    throw SolverError("radau5: Newton iteration failed to converge at t = " + fmt(t_) +
-                      " with fixed step h = " + fmt(h) +
-                      " (reduce IntegratorOptions::fixed_step_s)");
+    throw error("Newton iteration failed to converge at t = " + fmt(t_) +
+                " with fixed step h = " + fmt(h) + " (reduce IntegratorOptions::fixed_step_s)");
   }
 
   // ---- Jacobian and factorization ------------------------------------------------------------
@@ -540,89 +379,27 @@ class Radau5Integrator final : public Integrator {
     return std::sqrt((v.array() / scale_.array()).square().sum() / n_);
   }
 
-  // Hairer & Wanner's starting step for a method of order 5 (Solving ODEs I, II.4).
+  // The standard starting step for order 5.
   double initial_step() {
     for (int i = 0; i < n_; ++i) scale_[i] = atol_ + rtol_ * std::abs(y_[i]);
-    const double d0 = rms(y_), d1 = rms(f0_);
-    double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
-    if (has_stop_) h0 = std::min(h0, t_stop_ - t_);
-    if (opt_.max_step_s > 0.0) h0 = std::min(h0, opt_.max_step_s);
-    tmp_ = y_ + h0 * f0_;
-    const int flag = call_rhs(t_ + h0, tmp_, f1_);
-    if (flag != 0 || !f1_.allFinite()) return h0 * 1e-3;
-    const double d2 = rms(f1_ - f0_) / h0;
-    const double dmax = std::max(d1, d2);
-    const double h1 = dmax <= 1e-15 ? std::max(1e-6, h0 * 1e-3) : std::pow(0.01 / dmax, 1.0 / 6.0);
-    return std::min(100.0 * h0, h1);
+    return starting_step(f0_, scale_, 5);
   }
 
-  // ---- guarded calls into the system ---------------------------------------------------------
-
-  // A model's exception (a table lookup out of range) becomes a SolverError like any failure.
-  int call_rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd& f) {
-    ++stats_.rhs_evals;
-    try {
-      return sys_.rhs(t, std::span<const double>(y.data(), n_), std::span<double>(f.data(), n_));
-    } catch (const SolverError&) {
-      throw;
-    } catch (const std::exception& e) {
-      throw SolverError("radau5: right-hand side threw at t = " + fmt(t) + ": " + e.what());
-    }
-  }
-
-  SolverError rhs_failure(double t, int flag) const {
-    return SolverError("radau5: right-hand side failed at t = " + fmt(t) + " (status " +
-                       std::to_string(flag) + ")");
-  }
-
-  // Where no step can be retried (the state itself is bad), any failure is fatal.
-  void eval_rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd& f, const char* what) {
-    const int flag = call_rhs(t, y, f);
-    if (flag != 0) throw rhs_failure(t, flag);
-    if (!f.allFinite()) {
-      throw SolverError(std::string("radau5: ") + what + " is not finite at t = " + fmt(t));
-    }
-  }
-
-  void eval_roots(double t, const Eigen::VectorXd& y, std::span<double> g) {
-    ++stats_.root_evals;
-    int flag = 0;
-    try {
-      flag = sys_.roots(t, std::span<const double>(y.data(), n_), g);
-    } catch (const std::exception& e) {
-      throw SolverError("radau5: root function threw at t = " + fmt(t) + ": " + e.what());
-    }
-    if (flag != 0) {
-      throw SolverError("radau5: root function failed at t = " + fmt(t) + " (status " +
-                        std::to_string(flag) + ")");
-    }
-  }
-
-  IntegratorOptions opt_;
-  OdeSystem sys_;
-  int n_;
   const Tableau& tab_;
   double rtol_ = 0.0, atol_ = 0.0, newton_tol_ = 0.0;
   std::unique_ptr<StageLinearSolver> linear_;
 
-  bool initialized_ = false;
-  double t_ = 0.0;         // end of the last accepted step
-  double t_cursor_ = 0.0;  // last time returned or searched for roots
-  double h_ = 0.0;         // next step to try
-  bool has_stop_ = false;
-  double t_stop_ = 0.0;
-  Eigen::VectorXd y_, f0_;
+  double h_ = 0.0;  // next step to try
+  Eigen::VectorXd f0_;
   Eigen::MatrixXd jac_;
   Eigen::VectorXd z1_, z2_, z3_, w1_, w2_, w3_, f1_, f2_, f3_, g3_, scale_, tmp_;
   CollocationPolynomial dense_;
-  std::vector<double> g_cursor_, g_end_;
 
   bool first_step_ = true, last_rejected_ = false;
   bool need_jacobian_ = true, jacobian_fresh_ = false;
   double factored_h_ = 0.0;
   double faccon_ = 1.0, theta_ = 1.0;
   double h_accepted_ = 0.0, err_accepted_ = 1e-2;
-  IntegratorStats stats_;
 };
 
 }  // namespace

@@ -126,7 +126,9 @@ TEST(SensitivityFdSlow, Case09) {
 // ERKStep's plain sums instead of erk-compensated it was 10.2 and 94, and grew with the grid's
 // number of steps (27.6 and 406 at steps of 2.5e-4 s, 4.3 and 48.5 at 5e-3 s; at 1e-2 s the
 // command time's 5 ms step is shorter than a grid step, and at 2e-2 s the explicit method is
-// unstable); what remains is in the runs as flown in double precision at any grid.
+// unstable). What remains is in the runs at any grid: the altitude the autopilot reads carries
+// the Earth-centred position's rounding (1e-9 m), which the altitude-hold loop turns into
+// ±2e-4 N m in the pitching moment (docs/sensitivity.md, Checks).
 FdCheck check_13p1() {
   return {"atmos_13p1",
           {{"initial.altitude_ft", 0.3},
