@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "solvers/adapters.hpp"
+#include "solvers/butcher_tables.hpp"
 #include "solvers/sundials_adapter.hpp"
 
 namespace gnomon::solvers {
@@ -32,8 +33,12 @@ Table load_table(const IntegratorOptions& options, const std::string& solver) {
   const std::string& chosen = options.arkode.table;
   const std::string name =
       !chosen.empty() ? chosen : (explicit_method ? kDefaultErkTable : kDefaultEsdirkTable);
-  Table table(explicit_method ? ARKodeButcherTable_LoadERKByName(name.c_str())
-                              : ARKodeButcherTable_LoadDIRKByName(name.c_str()));
+  // By ID: ARKODE's loaders by name print to stderr on an unknown one (butcher_tables.hpp).
+  const ButcherTableName* entry = find_butcher_table(butcher_tables_of(options.method), name);
+  Table table(entry == nullptr ? nullptr
+              : explicit_method
+                  ? ARKodeButcherTable_LoadERK(static_cast<ARKODE_ERKTableID>(entry->id))
+                  : ARKodeButcherTable_LoadDIRK(static_cast<ARKODE_DIRKTableID>(entry->id)));
   if (!table) {
     throw SolverError(solver + ": unknown " + (explicit_method ? "explicit" : "implicit (DIRK)") +
                       " Butcher table '" + name + "'; valid names are the ARKODE_* entries of " +

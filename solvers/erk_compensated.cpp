@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "solvers/adapters.hpp"
+#include "solvers/butcher_tables.hpp"
 #include "solvers/own_integrator.hpp"
 
 namespace gnomon::solvers {
@@ -56,7 +57,11 @@ struct ButcherTable {
 
 ButcherTable load_table(const std::string& chosen) {
   const std::string name = chosen.empty() ? kDefaultTable : chosen;
-  ARKodeButcherTable raw = ARKodeButcherTable_LoadERKByName(name.c_str());
+  // By ID: ARKODE's loader by name prints to stderr on an unknown one (butcher_tables.hpp).
+  const ButcherTableName* entry = find_butcher_table(erk_table_names(), name);
+  ARKodeButcherTable raw =
+      entry == nullptr ? nullptr
+                       : ARKodeButcherTable_LoadERK(static_cast<ARKODE_ERKTableID>(entry->id));
   if (raw == nullptr) {
     throw SolverError("erk-compensated: unknown explicit Butcher table '" + name +
                       "'; valid names are the ARKODE_* entries of ARKODE_ERKTableID in "

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "solvers/butcher_tables.hpp"
 #include "solvers/registry.hpp"
 
 namespace po = boost::program_options;
@@ -92,7 +93,20 @@ simulator::Scenario with_solver_options(const po::variables_map& vm,
     return x;
   };
   if (vm.count("solver")) o.method = solvers::parse_method(vm["solver"].as<std::string>());
-  if (vm.count("table")) o.arkode.table = vm["table"].as<std::string>();
+  if (vm.count("table")) {
+    o.arkode.table = vm["table"].as<std::string>();
+    const auto tables = solvers::butcher_tables_of(o.method);
+    if (tables.empty()) {
+      throw std::invalid_argument("--table: " + solvers::method_name(o.method) +
+                                  " takes no Butcher table (arkode-erk, erk-compensated: an "
+                                  "explicit one; arkode-esdirk: a DIRK)");
+    }
+    if (solvers::find_butcher_table(tables, o.arkode.table) == nullptr) {
+      throw std::invalid_argument("--table: \"" + o.arkode.table + "\" is not a table of " +
+                                  solvers::method_name(o.method) +
+                                  " (valid: " + solvers::butcher_table_list(tables) + ")");
+    }
+  }
   if (vm.count("rtol")) o.rtol = positive("rtol");
   if (vm.count("atol")) o.atol = positive("atol");
   if (vm.count("dt")) o.fixed_step_s = positive("dt");

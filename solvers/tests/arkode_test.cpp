@@ -2,8 +2,16 @@
 // contract every method keeps is in conformance_test.cpp.
 #include <gtest/gtest.h>
 
-#include <cmath>
+// arkode_butcher.h uses FILE without including its header.
+#include <cstdio>
 
+#include <arkode/arkode_butcher_dirk.h>
+#include <arkode/arkode_butcher_erk.h>
+
+#include <cmath>
+#include <set>
+
+#include "solvers/butcher_tables.hpp"
 #include "solvers/integrator.hpp"
 #include "solvers/tests/test_problems.hpp"
 
@@ -56,14 +64,48 @@ TEST(ArkodeOrder, ErkTableByName) {
   EXPECT_LT(err, 1e-4);
 }
 
+// The names Gnomon checks --table against are every table ARKODE 6.4 has, each loading as the
+// kind its list says.
+TEST(ArkodeTables, TheListsNameEveryTableOfArkode) {
+  std::set<int> erk, dirk;
+  for (const auto& t : erk_table_names()) {
+    erk.insert(t.id);
+    ARKodeButcherTable b = ARKodeButcherTable_LoadERK(static_cast<ARKODE_ERKTableID>(t.id));
+    ASSERT_NE(b, nullptr) << t.name;
+    ARKodeButcherTable_Free(b);
+  }
+  for (const auto& t : dirk_table_names()) {
+    dirk.insert(t.id);
+    ARKodeButcherTable b = ARKodeButcherTable_LoadDIRK(static_cast<ARKODE_DIRKTableID>(t.id));
+    ASSERT_NE(b, nullptr) << t.name;
+    ARKodeButcherTable_Free(b);
+  }
+  for (int id = ARKODE_MIN_ERK_NUM; id <= ARKODE_MAX_ERK_NUM; ++id)
+    EXPECT_TRUE(erk.count(id)) << id;
+  for (int id = ARKODE_MIN_DIRK_NUM; id <= ARKODE_MAX_DIRK_NUM; ++id) {
+    EXPECT_TRUE(dirk.count(id)) << id;
+  }
+  EXPECT_EQ(erk.size(), erk_table_names().size()) << "an ERK table listed twice";
+  EXPECT_EQ(dirk.size(), dirk_table_names().size()) << "a DIRK table listed twice";
+  EXPECT_NE(
+      find_butcher_table(butcher_tables_of(Method::erk_compensated), "ARKODE_FEHLBERG_13_7_8"),
+      nullptr);
+  EXPECT_EQ(find_butcher_table(butcher_tables_of(Method::arkode_esdirk), "ARKODE_FEHLBERG_13_7_8"),
+            nullptr);
+  EXPECT_TRUE(butcher_tables_of(Method::cvode_bdf).empty());
+}
+
 TEST(ArkodeErrors, UnknownTableIsOneLineWithHint) {
   IntegratorOptions o;
   o.method = Method::arkode_erk;
   o.arkode.table = "ARKODE_NO_SUCH_TABLE";
+  ::testing::internal::CaptureStderr();
   try {
     make_integrator(o, test::forced_decay());
     FAIL();
   } catch (const SolverError& e) {
+    // ARKODE's own loader by name would have printed "[ARKODE ERROR] ..." (butcher_tables.hpp).
+    EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
     const std::string msg = e.what();
     EXPECT_EQ(msg.rfind("arkode-erk: unknown explicit Butcher table 'ARKODE_NO_SUCH_TABLE'", 0), 0u)
         << msg;

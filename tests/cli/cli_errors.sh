@@ -9,6 +9,10 @@ expect_fail 2 '--rtol must be a positive number' -- run atmos_01 --rtol 0
 expect_fail 2 '--rtol must be a positive number' -- run atmos_01 --rtol nan
 expect_fail 2 'more than 1e9 steps' -- run atmos_01 --solver arkode-erk --dt 1e-12
 expect_fail 2 '^gnomon run: --dt: cvode-bdf chooses its own steps; a fixed step needs --solver arkode-erk or arkode-esdirk or radau5 or erk-compensated$' -- run atmos_01 --dt 0.1
+# A Butcher table is checked as an option, before ARKODE could print its own complaint.
+expect_fail 2 '^gnomon run: --table: "ARKODE_NOPE" is not a table of arkode-erk \(valid: ARKODE_HEUN_EULER_2_1_2, .*ARKODE_FEHLBERG_13_7_8, .*\)$' -- run atmos_01 --solver arkode-erk --table ARKODE_NOPE
+expect_fail 2 '^gnomon run: --table: "ARKODE_DORMAND_PRINCE_7_4_5" is not a table of arkode-esdirk \(valid: ARKODE_SDIRK_2_1_2, ' -- run atmos_01 --solver arkode-esdirk --table ARKODE_DORMAND_PRINCE_7_4_5
+expect_fail 2 '^gnomon run: --table: cvode-bdf takes no Butcher table' -- run atmos_01 --table ARKODE_FEHLBERG_13_7_8
 
 # The sphere dropped past the ground: CVODE's step collapses ("t + h = t") before it fails.
 # SUNDIALS' warnings are counted into the one error line, never printed raw.

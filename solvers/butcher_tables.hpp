@@ -1,0 +1,33 @@
+#pragma once
+// ARKODE's Butcher tables by name, and which methods take which kind. A name is checked here and
+// the table loaded by its ID: SUNDIALS 6.4's loaders by name print to stderr on an unknown name
+// (arkButcherTableERKNameToID), where Gnomon's errors are one line of its own.
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "solvers/integrator.hpp"
+
+namespace gnomon::solvers {
+
+struct ButcherTableName {
+  int id;  // ARKODE_ERKTableID or ARKODE_DIRKTableID
+  const char* name;
+};
+
+// The explicit (ERK) or the diagonally implicit (DIRK) tables of ARKODE 6.4.
+std::span<const ButcherTableName> erk_table_names();
+std::span<const ButcherTableName> dirk_table_names();
+
+// The tables a method reads from ArkodeOptions::table: ERK for arkode-erk and erk-compensated,
+// DIRK for arkode-esdirk, none for the others.
+std::span<const ButcherTableName> butcher_tables_of(Method m);
+
+// The entry named `name` in `tables`, or nullptr.
+const ButcherTableName* find_butcher_table(std::span<const ButcherTableName> tables,
+                                           std::string_view name);
+
+// "A, B, C" for messages.
+std::string butcher_table_list(std::span<const ButcherTableName> tables);
+
+}  // namespace gnomon::solvers
