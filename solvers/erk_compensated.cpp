@@ -14,8 +14,10 @@
 // Stepping: fixed steps lie on a grid anchored where the integration (re)started, t0 + k h, so
 // the step times do not drift by the rounding of repeated additions either; the step before the
 // stop time is shortened to land on it. Adaptive steps use the table's embedding and an
-// elementary controller. Output between steps and root finding use the cubic Hermite
-// interpolant through both ends of the step (order 4: the registry says below_step_order).
+// elementary controller. Output between steps and root finding use a quintic Hermite
+// interpolant (interpolate() says how; below the default table's order, so the registry says
+// below_step_order). What every Gnomon integrator shares is in own_integrator.hpp.
+
 // arkode_butcher.h uses FILE without including its header.
 #include <cstdio>
 

@@ -98,6 +98,23 @@ TEST(ErkCompensatedGrid, StepsLieOnTheGridAnchoredAtTheRestart) {
   EXPECT_EQ(other->step(y).t, 3 * 0.1);
 }
 
+// Without an embedding there is no error estimate: such a table takes a fixed step only.
+TEST(ErkCompensatedErrors, ATableWithoutEmbeddingNeedsAFixedStep) {
+  IntegratorOptions o = fixed(0.01, "ARKODE_KNOTH_WOLKE_3_3");
+  EXPECT_NO_THROW(make_integrator(o, test::forced_decay()));
+  o.fixed_step_s = 0.0;
+  try {
+    make_integrator(o, test::forced_decay());
+    FAIL();
+  } catch (const SolverError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("erk-compensated: table 'ARKODE_KNOTH_WOLKE_3_3' has no "
+                                          "embedded method for an adaptive step",
+                                          0),
+              0u)
+        << e.what();
+  }
+}
+
 TEST(ErkCompensatedErrors, UnknownTableIsOneLineWithHint) {
   try {
     make_integrator(fixed(0.1, "ARKODE_NO_SUCH_TABLE"), test::forced_decay());
