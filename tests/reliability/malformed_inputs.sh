@@ -184,6 +184,7 @@ try "command line" "unknown option" 2 "unrecognised option '--frobnicate'|unreco
 try "command line" "option value not a number" 2 "--rtol" run atmos_01 --rtol abc
 try "command line" "tolerance not positive" 2 '--rtol must be a positive number' run atmos_01 --rtol 0
 try "command line" "unknown solver" 2 'frob' run atmos_01 --solver frob
+try "command line" "unknown Butcher table" 2 '--table: "ARKODE_NOPE" is not a table of arkode-erk' run atmos_01 --solver arkode-erk --table ARKODE_NOPE
 try "command line" "unknown case" 2 'atmos_99: no bundled case of that name' run atmos_99
 try "command line" "output over 2e7 rows" 2 'end time / output interval would write more than 2e7 rows' run atmos_01 --end 1e9
 try "command line" "output folder is a regular file" 2 'blocker/x.csv: cannot write: blocker is not a directory' run atmos_01 -o blocker/x.csv
