@@ -37,9 +37,10 @@ std::vector<std::pair<std::string, double>> read_overrides(const CaseFile& cf,
     }
     auto x = parse_number(num);
     if (!x) cf.fail(*e, "\"" + num + "\" is not a finite number");
-    const auto port = models::find_port(model, var);
-    if (!port) cf.fail(*e, model_path + " has no variable \"" + var + "\"");
-    if (!model.variables()[port->index].is_input) {
+    // In the model's own units: no SI conversion is needed (a gain in deg_ft is fine).
+    const auto index = models::find_variable(model, var);
+    if (!index) cf.fail(*e, model_path + " has no variable \"" + var + "\"");
+    if (!model.variables()[*index].is_input) {
       cf.fail(*e, "\"" + var + "\" is computed by " + model_path + ", not a constant");
     }
     out.emplace_back(var, *x);

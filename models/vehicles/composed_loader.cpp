@@ -8,6 +8,7 @@
 
 #include "core/text.hpp"
 #include "models/vehicles/composed_vehicle.hpp"
+#include "models/vehicles/dml_port.hpp"
 
 namespace gnomon::models {
 
@@ -25,7 +26,6 @@ class ComposedLoader {
     v_.findings_.push_back(VehicleFinding{line, message});
   }
   DmlUnit unit_of(const std::string& units, int line, const std::string& what) const;
-  std::optional<std::size_t> find_variable(const dml::Model& m, std::string_view name) const;
   BoundSource resolve(const std::string& text, int line, bool allow_number = false,
                       UnitDimension number_dimension = UnitDimension::dimensionless,
                       double number_factor = 1.0);
@@ -81,18 +81,6 @@ DmlUnit ComposedLoader::unit_of(const std::string& units, int line, const std::s
   const auto u = find_unit(units);
   if (!u) fail(line, what + ": no SI conversion known for units \"" + units + "\"");
   return *u;
-}
-
-std::optional<std::size_t> ComposedLoader::find_variable(const dml::Model& m,
-                                                         std::string_view name) const {
-  const auto& vars = m.variables();
-  for (std::size_t i = 0; i < vars.size(); ++i) {
-    if (vars[i].name == name) return i;
-  }
-  for (std::size_t i = 0; i < vars.size(); ++i) {
-    if (vars[i].var_id == name) return i;
-  }
-  return std::nullopt;
 }
 
 BoundSource ComposedLoader::resolve(const std::string& text, int line, bool allow_number,

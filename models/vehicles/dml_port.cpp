@@ -6,21 +6,25 @@
 
 namespace gnomon::models {
 
-std::optional<DmlPort> find_port(const dml::Model& model, std::string_view name) {
+std::optional<std::size_t> find_variable(const dml::Model& model, std::string_view name) {
   const auto& vars = model.variables();
   for (int pass = 0; pass < 2; ++pass) {
     for (std::size_t i = 0; i < vars.size(); ++i) {
-      const std::string& key = pass == 0 ? vars[i].name : vars[i].var_id;
-      if (key == name) {
-        try {
-          return DmlPort{i, si_factor(vars[i].units)};
-        } catch (const std::invalid_argument& e) {
-          throw std::runtime_error(model.path() + ": variable " + vars[i].var_id + ": " + e.what());
-        }
-      }
+      if ((pass == 0 ? vars[i].name : vars[i].var_id) == name) return i;
     }
   }
   return std::nullopt;
+}
+
+std::optional<DmlPort> find_port(const dml::Model& model, std::string_view name) {
+  const auto i = find_variable(model, name);
+  if (!i) return std::nullopt;
+  const auto& v = model.variables()[*i];
+  try {
+    return DmlPort{*i, si_factor(v.units)};
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(model.path() + ": variable " + v.var_id + ": " + e.what());
+  }
 }
 
 DmlPort require_port(const dml::Model& model, std::string_view name) {

@@ -26,7 +26,12 @@ struct DmlPort {
   }
 };
 
-// By the variable's name attribute first (AIAA standard names), then by varID.
+// The index of a variable by its name attribute first (AIAA standard names), then by varID.
+// Needs nothing of its units: an override in the model's own units is found here.
+std::optional<std::size_t> find_variable(const dml::Model& model, std::string_view name);
+
+// As find_variable, with the factor to SI; a variable whose units have no known conversion is
+// an error naming the model file, the variable and the units.
 std::optional<DmlPort> find_port(const dml::Model& model, std::string_view name);
 // As find_port, but a missing variable is an error naming the model file and the variable.
 DmlPort require_port(const dml::Model& model, std::string_view name);

@@ -21,6 +21,9 @@
 #include <vector>
 
 #include "scenario/case_spec.hpp"
+#include "scenario/scenario_builder.hpp"
+#include "simulator/output_columns.hpp"
+#include "simulator/run.hpp"
 #include "solvers/registry.hpp"
 
 namespace gnomon::runner {
@@ -176,6 +179,26 @@ TEST(CaseSchema, ListsOnlyWhatTheReadersRead) {
           << "[" << k.section << "] " << k.key << " = " << v << ": no parsed case uses it";
     }
   }
+}
+
+// An override is in the model's own units, so it needs no SI factor: F16_control's altitude
+// gain is in deg_ft, which has none, and was refused until 2026-12-17 because the check looked
+// the variable up as an SI port. The override must also change the flight.
+TEST(CaseSchema, AnOverrideNeedsNoSiConversionAndTakesEffect) {
+  const auto final_altitude = [](const std::vector<Override>& o) {
+    const simulator::Scenario sc = build_scenario(parse_case("atmos_13p1", o));
+    const auto names = column_names(UnitSystem::si, sc.vehicle->extra_column_names());
+    const auto k = static_cast<std::size_t>(std::find(names.begin(), names.end(), "altitudeMsl_m") -
+                                            names.begin());
+    double altitude = 0.0;
+    simulator::run(sc, [&](std::span<const double> r) { altitude = r[k]; });
+    return altitude;
+  };
+  const double nominal = final_altitude({});
+  double weaker = 0.0;
+  ASSERT_NO_THROW(weaker =
+                      final_altitude({{"vehicle.control_override", "thetaCmdAltErrGain -0.02"}}));
+  EXPECT_GT(std::abs(weaker - nominal), 0.1) << "the 100 ft climb, captured more slowly";
 }
 
 TEST(CaseSchema, MethodsAreTheSolverRegistry) {
