@@ -85,6 +85,13 @@ const ButcherTableName* find_butcher_table(std::span<const ButcherTableName> tab
   return nullptr;
 }
 
+bool erk_table_has_embedding(const ButcherTableName& table) {
+  ARKodeButcherTable b = ARKodeButcherTable_LoadERK(static_cast<ARKODE_ERKTableID>(table.id));
+  const bool embedded = b != nullptr && b->d != nullptr;
+  ARKodeButcherTable_Free(b);
+  return embedded;
+}
+
 std::string butcher_table_list(std::span<const ButcherTableName> tables) {
   std::string out;
   for (const auto& t : tables) {

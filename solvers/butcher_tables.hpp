@@ -27,6 +27,9 @@ std::span<const ButcherTableName> butcher_tables_of(Method m);
 const ButcherTableName* find_butcher_table(std::span<const ButcherTableName> tables,
                                            std::string_view name);
 
+// Whether an ERK table has an embedded method (an error estimate for adaptive steps).
+bool erk_table_has_embedding(const ButcherTableName& table);
+
 // "A, B, C" for messages.
 std::string butcher_table_list(std::span<const ButcherTableName> tables);
 

@@ -117,6 +117,15 @@ simulator::Scenario with_solver_options(const po::variables_map& vm,
         " chooses its own steps; a fixed step needs --solver " +
         solvers::method_names(" or ", [](const solvers::MethodInfo& m) { return m.fixed_step; }));
   }
+  // Adaptive steps need the table's error estimate (checked after --dt, which lifts this).
+  const solvers::ButcherTableName* table =
+      vm.count("table") ? solvers::find_butcher_table(solvers::erk_table_names(), o.arkode.table)
+                        : nullptr;
+  if (o.method == solvers::Method::erk_compensated && o.fixed_step_s == 0.0 && table != nullptr &&
+      !solvers::erk_table_has_embedding(*table)) {
+    throw std::invalid_argument("--table: " + o.arkode.table +
+                                " has no embedded method: erk-compensated takes it with --dt only");
+  }
   if (vm.count("linear-solver")) o.linear_solver = read_linear_solver(vm);
   if (vm.count("jacobian")) o.jacobian = read_jacobian(vm);
   if (vm.count("end")) c.end_time_s = positive("end");

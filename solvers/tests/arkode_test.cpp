@@ -93,6 +93,10 @@ TEST(ArkodeTables, TheListsNameEveryTableOfArkode) {
   EXPECT_EQ(find_butcher_table(butcher_tables_of(Method::arkode_esdirk), "ARKODE_FEHLBERG_13_7_8"),
             nullptr);
   EXPECT_TRUE(butcher_tables_of(Method::cvode_bdf).empty());
+  EXPECT_TRUE(erk_table_has_embedding(
+      *find_butcher_table(erk_table_names(), "ARKODE_DORMAND_PRINCE_7_4_5")));
+  EXPECT_FALSE(
+      erk_table_has_embedding(*find_butcher_table(erk_table_names(), "ARKODE_KNOTH_WOLKE_3_3")));
 }
 
 TEST(ArkodeErrors, UnknownTableIsOneLineWithHint) {

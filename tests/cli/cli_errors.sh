@@ -13,6 +13,7 @@ expect_fail 2 '^gnomon run: --dt: cvode-bdf chooses its own steps; a fixed step 
 expect_fail 2 '^gnomon run: --table: "ARKODE_NOPE" is not a table of arkode-erk \(valid: ARKODE_HEUN_EULER_2_1_2, .*ARKODE_FEHLBERG_13_7_8, .*\)$' -- run atmos_01 --solver arkode-erk --table ARKODE_NOPE
 expect_fail 2 '^gnomon run: --table: "ARKODE_DORMAND_PRINCE_7_4_5" is not a table of arkode-esdirk \(valid: ARKODE_SDIRK_2_1_2, ' -- run atmos_01 --solver arkode-esdirk --table ARKODE_DORMAND_PRINCE_7_4_5
 expect_fail 2 '^gnomon run: --table: cvode-bdf takes no Butcher table' -- run atmos_01 --table ARKODE_FEHLBERG_13_7_8
+expect_fail 2 '^gnomon run: --table: ARKODE_KNOTH_WOLKE_3_3 has no embedded method: erk-compensated takes it with --dt only$' -- run atmos_01 --solver erk-compensated --table ARKODE_KNOTH_WOLKE_3_3
 
 # The sphere dropped past the ground: CVODE's step collapses ("t + h = t") before it fails.
 # SUNDIALS' warnings are counted into the one error line, never printed raw.
