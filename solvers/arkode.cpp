@@ -20,34 +20,14 @@ namespace gnomon::solvers {
 
 namespace {
 
-constexpr const char* kDefaultErkTable = "ARKODE_DORMAND_PRINCE_7_4_5";
-constexpr const char* kDefaultEsdirkTable = "ARKODE_ESDIRK547L2SA_7_4_5";
-
 struct TableDeleter {
   void operator()(ARKodeButcherTable b) const { ARKodeButcherTable_Free(b); }
 };
 using Table = std::unique_ptr<std::remove_pointer_t<ARKodeButcherTable>, TableDeleter>;
 
-Table load_table(const IntegratorOptions& options, const std::string& solver) {
-  const bool explicit_method = options.method == Method::arkode_erk;
-  const std::string& chosen = options.arkode.table;
-  const std::string name =
-      !chosen.empty() ? chosen : (explicit_method ? kDefaultErkTable : kDefaultEsdirkTable);
-  // By ID: ARKODE's loaders by name print to stderr on an unknown one (butcher_tables.hpp).
-  const ButcherTableName* entry = find_butcher_table(butcher_tables_of(options.method), name);
-  Table table(entry == nullptr ? nullptr
-              : explicit_method
-                  ? ARKodeButcherTable_LoadERK(static_cast<ARKODE_ERKTableID>(entry->id))
-                  : ARKodeButcherTable_LoadDIRK(static_cast<ARKODE_DIRKTableID>(entry->id)));
-  if (!table) {
-    throw SolverError(solver + ": unknown " + (explicit_method ? "explicit" : "implicit (DIRK)") +
-                      " Butcher table '" + name + "'; valid names are the ARKODE_* entries of " +
-                      (explicit_method ? "ARKODE_ERKTableID in arkode/arkode_butcher_erk.h"
-                                       : "ARKODE_DIRKTableID in arkode/arkode_butcher_dirk.h") +
-                      " (default " + (explicit_method ? kDefaultErkTable : kDefaultEsdirkTable) +
-                      ")");
-  }
-  return table;
+// By ID: ARKODE's loaders by name print to stderr on an unknown one (butcher_tables.hpp).
+Table load_table(const IntegratorOptions& options) {
+  return Table(load_butcher_table(options.method, options.arkode.table));
 }
 
 // What ERKStep and ARKStep share beyond sundials::Adapter: the state vector and the table.
@@ -58,7 +38,7 @@ class ArkodeAdapter : public sundials::Adapter {
       : Adapter(options, system, flag_name, ARK_ROOT_RETURN),
         y_(system.size, ctx_.get()),
         dense_(system.size, ctx_.get()),
-        table_(load_table(options, name_)) {}
+        table_(load_table(options)) {}
 
  protected:
   void load_state(double, std::span<const double> y) override { sundials::copy(y, y_.get()); }

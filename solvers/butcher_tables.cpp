@@ -8,6 +8,8 @@
 
 #include <array>
 
+#include "solvers/registry.hpp"
+
 namespace gnomon::solvers {
 
 namespace {
@@ -90,6 +92,29 @@ bool erk_table_has_embedding(const ButcherTableName& table) {
   const bool embedded = b != nullptr && b->d != nullptr;
   ARKodeButcherTable_Free(b);
   return embedded;
+}
+
+const char* default_butcher_table(Method m) {
+  return m == Method::arkode_esdirk ? "ARKODE_ESDIRK547L2SA_7_4_5" : "ARKODE_DORMAND_PRINCE_7_4_5";
+}
+
+ARKodeButcherTableMem* load_butcher_table(Method m, const std::string& name) {
+  const bool erk = butcher_tables_of(m).data() == kErk.data();
+  const char* fallback = default_butcher_table(m);
+  const std::string chosen = name.empty() ? fallback : name;
+  const ButcherTableName* entry = find_butcher_table(butcher_tables_of(m), chosen);
+  ARKodeButcherTable table =
+      entry == nullptr ? nullptr
+      : erk            ? ARKodeButcherTable_LoadERK(static_cast<ARKODE_ERKTableID>(entry->id))
+                       : ARKodeButcherTable_LoadDIRK(static_cast<ARKODE_DIRKTableID>(entry->id));
+  if (table == nullptr) {
+    throw SolverError(method_name(m) + ": unknown " + (erk ? "explicit" : "implicit (DIRK)") +
+                      " Butcher table '" + chosen + "'; valid names are the ARKODE_* entries of " +
+                      (erk ? "ARKODE_ERKTableID in arkode/arkode_butcher_erk.h"
+                           : "ARKODE_DIRKTableID in arkode/arkode_butcher_dirk.h") +
+                      " (default " + fallback + ")");
+  }
+  return table;
 }
 
 std::string butcher_table_list(std::span<const ButcherTableName> tables) {

@@ -8,6 +8,8 @@
 
 #include "solvers/integrator.hpp"
 
+struct ARKodeButcherTableMem;
+
 namespace gnomon::solvers {
 
 struct ButcherTableName {
@@ -29,6 +31,16 @@ const ButcherTableName* find_butcher_table(std::span<const ButcherTableName> tab
 
 // Whether an ERK table has an embedded method (an error estimate for adaptive steps).
 bool erk_table_has_embedding(const ButcherTableName& table);
+
+// A method's table when ArkodeOptions::table is empty: ARKODE_DORMAND_PRINCE_7_4_5 for the ERK
+// methods, ARKODE_ESDIRK547L2SA_7_4_5 for arkode-esdirk.
+const char* default_butcher_table(Method m);
+
+// The table of that name among method m's (empty: its default), loaded by its ID;
+// the caller frees it with ARKodeButcherTable_Free. An unknown name is a one-line SolverError
+// "METHOD: unknown explicit Butcher table 'X'; valid names are ..." naming the header and the
+// default.
+ARKodeButcherTableMem* load_butcher_table(Method m, const std::string& name);
 
 // "A, B, C" for messages.
 std::string butcher_table_list(std::span<const ButcherTableName> tables);

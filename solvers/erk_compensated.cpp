@@ -38,7 +38,6 @@
 namespace gnomon::solvers {
 namespace {
 
-constexpr const char* kDefaultTable = "ARKODE_DORMAND_PRINCE_7_4_5";
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kSafety = 0.9;
 constexpr double kMaxGrowth = 5.0;
@@ -58,20 +57,9 @@ struct ButcherTable {
 };
 
 ButcherTable load_table(const std::string& chosen) {
-  const std::string name = chosen.empty() ? kDefaultTable : chosen;
-  // By ID: ARKODE's loader by name prints to stderr on an unknown one (butcher_tables.hpp).
-  const ButcherTableName* entry = find_butcher_table(erk_table_names(), name);
-  ARKodeButcherTable raw =
-      entry == nullptr ? nullptr
-                       : ARKodeButcherTable_LoadERK(static_cast<ARKODE_ERKTableID>(entry->id));
-  if (raw == nullptr) {
-    throw SolverError("erk-compensated: unknown explicit Butcher table '" + name +
-                      "'; valid names are the ARKODE_* entries of ARKODE_ERKTableID in "
-                      "arkode/arkode_butcher_erk.h (default " +
-                      kDefaultTable + ")");
-  }
+  ARKodeButcherTable raw = load_butcher_table(Method::erk_compensated, chosen);
   ButcherTable t;
-  t.name = name;
+  t.name = chosen.empty() ? default_butcher_table(Method::erk_compensated) : chosen;
   t.stages = raw->stages;
   t.order = raw->q;
   t.embedding_order = raw->d != nullptr ? raw->p : 0;
@@ -114,7 +102,6 @@ class ErkCompensatedIntegrator final : public OwnIntegrator {
     grid_origin_ = t;
     grid_index_ = 1;
     compensation_.setZero();
-    has_previous_ = false;
     eval_rhs(t_, y_, f0_, "right-hand side at the initial state");
     h_ = fixed_ ? opt_.fixed_step_s : initial_step();
   }
@@ -127,7 +114,7 @@ class ErkCompensatedIntegrator final : public OwnIntegrator {
   // when a time inside it is asked for: their O(h^4) error enters multiplied by h, so the
   // interpolant is O(h^5), where the cubic alone is O(h^4). Exact at both ends.
   void interpolate(double t, Eigen::VectorXd& out) override {
-    if (t == t_ || !has_previous_) {
+    if (t == t_ || t_prev_ == t_) {  // at the end, or no step since the (re)start
       out = y_;
       return;
     }
@@ -164,7 +151,8 @@ class ErkCompensatedIntegrator final : public OwnIntegrator {
     Eigen::Matrix<double, 1, 6> powers;
     double p = 1.0;
     for (int m = 0; m < 6; ++m, p *= s) powers[m] = p;
-    const Eigen::Matrix<double, 1, 6> w = powers * quintic_inverse_;
+    static const Eigen::Matrix<double, 6, 6> kInverse = make_quintic_inverse();
+    const Eigen::Matrix<double, 1, 6> w = powers * kInverse;
     return {w[0], w[1], w[2], w[3], w[4], w[5]};
   }
 
@@ -182,10 +170,15 @@ class ErkCompensatedIntegrator final : public OwnIntegrator {
 
   // ---- stepping -----------------------------------------------------------------------------
 
+  // Fixed steps: the next grid point, a product so that no rounding accumulates.
+  double grid_point() const {
+    return grid_origin_ + static_cast<double>(grid_index_) * opt_.fixed_step_s;
+  }
+
   // The end of the next step: the next grid point, or t_ + h_; never past the stop time.
   double next_time() const {
     if (fixed_) {
-      const double grid = grid_origin_ + static_cast<double>(grid_index_) * opt_.fixed_step_s;
+      const double grid = grid_point();
       if (has_stop() && grid >= stop_time() - kGridSnap * opt_.fixed_step_s) return stop_time();
       return grid;
     }
@@ -226,8 +219,7 @@ class ErkCompensatedIntegrator final : public OwnIntegrator {
       }
       accept(t_end);
       if (fixed_) {
-        const double grid = grid_origin_ + static_cast<double>(grid_index_) * opt_.fixed_step_s;
-        if (grid <= t_end + kGridSnap * opt_.fixed_step_s) ++grid_index_;
+        if (grid_point() <= t_end + kGridSnap * opt_.fixed_step_s) ++grid_index_;
       } else {
         h_ = h * factor;
       }
@@ -276,7 +268,6 @@ class ErkCompensatedIntegrator final : public OwnIntegrator {
       y_[i] = sum;
     }
     t_ = t_end;
-    has_previous_ = true;
     inner_derivatives_ = false;
     eval_rhs(t_, y_, f0_, "right-hand side at the accepted state");
   }
@@ -293,12 +284,10 @@ class ErkCompensatedIntegrator final : public OwnIntegrator {
   double t_prev_ = 0.0;  // the start of the last step
   double h_ = 0.0;       // adaptive: the next step to try
   double grid_origin_ = 0.0;
-  long grid_index_ = 1;  // fixed: the next grid point is grid_origin_ + grid_index_ h
-  bool has_previous_ = false;
+  long grid_index_ = 1;             // fixed: the next grid point is grid_origin_ + grid_index_ h
   bool inner_derivatives_ = false;  // f_third_ and f_two_thirds_ are of the last step
   Eigen::VectorXd compensation_, f0_, y_prev_, f_prev_, stage_, increment_, tmp_;
   Eigen::VectorXd f_third_, f_two_thirds_, inner_;
-  Eigen::Matrix<double, 6, 6> quintic_inverse_ = make_quintic_inverse();
   Eigen::MatrixXd k_;
 };
 
