@@ -93,6 +93,7 @@ simulator::Scenario with_solver_options(const po::variables_map& vm,
     return x;
   };
   if (vm.count("solver")) o.method = solvers::parse_method(vm["solver"].as<std::string>());
+  const solvers::ButcherTableName* table = nullptr;
   if (vm.count("table")) {
     o.arkode.table = vm["table"].as<std::string>();
     const auto tables = solvers::butcher_tables_of(o.method);
@@ -101,7 +102,8 @@ simulator::Scenario with_solver_options(const po::variables_map& vm,
                                   " takes no Butcher table (arkode-erk, erk-compensated: an "
                                   "explicit one; arkode-esdirk: a DIRK)");
     }
-    if (solvers::find_butcher_table(tables, o.arkode.table) == nullptr) {
+    table = solvers::find_butcher_table(tables, o.arkode.table);
+    if (table == nullptr) {
       throw std::invalid_argument("--table: \"" + o.arkode.table + "\" is not a table of " +
                                   solvers::method_name(o.method) +
                                   " (valid: " + solvers::butcher_table_list(tables) + ")");
@@ -118,9 +120,6 @@ simulator::Scenario with_solver_options(const po::variables_map& vm,
         solvers::method_names(" or ", [](const solvers::MethodInfo& m) { return m.fixed_step; }));
   }
   // Adaptive steps need the table's error estimate (checked after --dt, which lifts this).
-  const solvers::ButcherTableName* table =
-      vm.count("table") ? solvers::find_butcher_table(solvers::erk_table_names(), o.arkode.table)
-                        : nullptr;
   if (o.method == solvers::Method::erk_compensated && o.fixed_step_s == 0.0 && table != nullptr &&
       !solvers::erk_table_has_embedding(*table)) {
     throw std::invalid_argument("--table: " + o.arkode.table +
