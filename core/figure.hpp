@@ -94,6 +94,29 @@ Geodetic<T> position_from_fixed(const Figure& f, const Vec3<T>& r) {
   return geodetic_from_ecef(r, f.ellipsoid);
 }
 
+// The altitude of a planet-fixed position held in extended precision, at its latitude. In
+// double, r's rounding (9.3e-10 m at the Earth's radius) is the altitude's, and it moves by a
+// step whenever r crosses one; here both r and the formula carry the long double's 64 bits. On
+// the ellipsoid the formula is the height of r over the tangent plane whose normal has the
+// geodetic latitude given, which is largest at the true latitude: a latitude rounded to a double
+// (1e-16 rad) moves it by R d^2 / 2, about 1e-26 m.
+inline double precise_altitude(const Figure& f, const Vec3<long double>& r, double latitude_rad) {
+  using X = long double;
+  switch (f.shape) {
+    case Shape::ellipsoid:
+      break;
+    case Shape::sphere:
+      return static_cast<double>(r.norm() - X(f.radius_m));
+    case Shape::flat:
+      return static_cast<double>(-r(2));
+  }
+  const Ellipsoid& e = f.ellipsoid;
+  const X sl = std::sin(X(latitude_rad));
+  const X cl = std::cos(X(latitude_rad));
+  const X p = std::sqrt(r(0) * r(0) + r(1) * r(1));
+  return static_cast<double>(p * cl + r(2) * sl - X(e.a) * std::sqrt(X(1) - X(e.e2) * sl * sl));
+}
+
 // C with v_ned = C v_fixed.
 template <class T>
 Mat3<T> ned_from_fixed(const Figure& f, const T& latitude_rad, const T& longitude_rad) {

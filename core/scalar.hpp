@@ -29,6 +29,14 @@ inline double value_of(const AD& x) {
   return x.value();
 }
 
+// Replaces a scalar's value and keeps its derivatives.
+inline void set_value(double& x, double value) {
+  x = value;
+}
+inline void set_value(AD& x, double value) {
+  x.value() = value;
+}
+
 // A constant with an explicit zero derivative vector of size n. Eigen's AutoDiff asserts when an
 // expression built only from derivative-free (size 0) scalars meets a seeded one, so constants
 // mixed into seeded computations are safest created this way.

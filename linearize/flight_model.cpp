@@ -53,13 +53,13 @@ std::vector<NamedQuantity> FlightModel::state_names() const {
 template <class T>
 void FlightModel::evaluate_t(std::span<const T> x, std::span<const T> u, std::span<T> xdot,
                              std::span<T> columns) const {
-  const std::vector<T> y = from_flight_states<T>(env_.planet, t_s_, x);
+  const std::vector<T> y = from_flight_states<T>(env_, t_s_, x);
   std::vector<T> ydot(y.size());
   eom::Snapshot<T> s;
   // flight_condition fills every other field and leaves this one as set.
   s.condition.input_increments = u;
   eom::derivatives<T>(env_, *vehicle_, run_, t_s_, y, ydot, s);
-  const std::vector<T> rates = flight_state_rates<T>(env_.planet, t_s_, y, ydot);
+  const std::vector<T> rates = flight_state_rates<T>(env_, t_s_, y, ydot);
   std::copy(rates.begin(), rates.end(), xdot.begin());
   if (columns.empty()) return;
   const std::size_t nasa = runner::nasa_columns().size();

@@ -57,13 +57,13 @@ Vec3<T> earth_rate_cross(double rate_rad_s, const Vec3<T>& r) {
 // y from x at time t (ECI coincides with ECEF at t = 0). y has kRigidBodyStates + the vehicle
 // states; no turbulence states (a linear model flies the mean wind).
 template <class T>
-std::vector<T> from_flight_states(const environment::Planet& planet, double t,
-                                  std::span<const T> x) {
+std::vector<T> from_flight_states(const eom::Environment& env, double t, std::span<const T> x) {
+  const environment::Planet& planet = env.planet;
   const Figure& fig = planet.figure;
   const double w = planet.rotation_rate_rad_s;
   const Mat3<T> c_ecef_eci = ecef_from_eci(t, w).cast<T>();
-  const Vec3<T> r_ecef = fixed_from_position(fig, x[kLatitude], x[kLongitude], x[kAltitude]);
-  const Vec3<T> r_eci = c_ecef_eci.transpose() * r_ecef;
+  const Vec3<T> r_state = eom::position_state(env, t, x[kLatitude], x[kLongitude], x[kAltitude]);
+  const Vec3<T> r_eci = eom::eci_of_state(env, r_state);
   const Mat3<T> c_ned_ecef = ned_from_fixed(fig, x[kLatitude], x[kLongitude]);
   const Mat3<T> c_body_ned = dcm_from_euler_zyx(x[kPsi], x[kTheta], x[kPhi]);
   const Mat3<T> c_body_eci = c_body_ned * c_ned_ecef * c_ecef_eci;
@@ -74,7 +74,7 @@ std::vector<T> from_flight_states(const environment::Planet& planet, double t,
   const Vec3<T> omega = Vec3<T>(x[kP], x[kQ], x[kR]) + w_ie_body;
   std::vector<T> y;
   y.reserve(eom::kRigidBodyStates + x.size() - kFlightStates);
-  for (int i = 0; i < 3; ++i) y.push_back(r_eci[i]);
+  for (int i = 0; i < 3; ++i) y.push_back(r_state[i]);
   for (int i = 0; i < 3; ++i) y.push_back(v_eci[i]);
   for (int i = 0; i < 4; ++i) y.push_back(q[i]);
   for (int i = 0; i < 3; ++i) y.push_back(omega[i]);
@@ -94,13 +94,11 @@ struct FlightFrames {
 };
 
 template <class T>
-FlightFrames<T> flight_frames(const environment::Planet& planet, double t, std::span<const T> y) {
+FlightFrames<T> flight_frames(const eom::Environment& env, double t, std::span<const T> y) {
+  const environment::Planet& planet = env.planet;
   FlightFrames<T> f;
   const double w = planet.rotation_rate_rad_s;
-  f.c_ecef_eci = ecef_from_eci(t, w).cast<T>();
-  f.r_eci = eom::vec3_at(y, eom::kPosition);
-  f.r_ecef = f.c_ecef_eci * f.r_eci;
-  f.position = position_from_fixed(planet.figure, f.r_ecef);
+  eom::place(env, t, eom::vec3_at(y, eom::kPosition), f.r_eci, f.c_ecef_eci, f.r_ecef, f.position);
   f.c_ned_ecef = ned_from_fixed(planet.figure, f.position.latitude_rad, f.position.longitude_rad);
   Vec4<T> q(y[eom::kQuaternion], y[eom::kQuaternion + 1], y[eom::kQuaternion + 2],
             y[eom::kQuaternion + 3]);
@@ -116,8 +114,8 @@ FlightFrames<T> flight_frames(const environment::Planet& planet, double t, std::
 
 // x from y at time t.
 template <class T>
-std::vector<T> to_flight_states(const environment::Planet& planet, double t, std::span<const T> y) {
-  const FlightFrames<T> f = flight_frames(planet, t, y);
+std::vector<T> to_flight_states(const eom::Environment& env, double t, std::span<const T> y) {
+  const FlightFrames<T> f = flight_frames(env, t, y);
   const Vec3<T> e = euler_zyx_from_dcm(f.c_body_ned);  // yaw, pitch, roll
   std::vector<T> x(kFlightStates + (y.size() - eom::kRigidBodyStates));
   x[kLatitude] = f.position.latitude_rad;
@@ -154,13 +152,14 @@ Vec3<T> geodetic_rates(const Figure& fig, const T& lat, const T& h, const Vec3<T
 
 // x' = d/dt to_flight_states(y(t), t) for y' = ydot, exactly.
 template <class T>
-std::vector<T> flight_state_rates(const environment::Planet& planet, double t, std::span<const T> y,
+std::vector<T> flight_state_rates(const eom::Environment& env, double t, std::span<const T> y,
                                   std::span<const T> ydot) {
   using std::cos;
   using std::sin;
   using std::tan;
+  const environment::Planet& planet = env.planet;
   const double w = planet.rotation_rate_rad_s;
-  const FlightFrames<T> f = flight_frames(planet, t, y);
+  const FlightFrames<T> f = flight_frames(env, t, y);
   const T& lat = f.position.latitude_rad;
   const T& h = f.position.altitude_m;
   const Vec3<T> r_dot = eom::vec3_at(ydot, eom::kPosition);

@@ -135,7 +135,7 @@ OperatingPoint operating_point(const simulator::Scenario& sc, double t_s) {
 }
 
 std::vector<double> flight_states_at(const FlightModel& model, const OperatingPoint& point) {
-  return to_flight_states<double>(model.environment().planet, model.t_s(), point.y);
+  return to_flight_states<double>(model.environment(), model.t_s(), point.y);
 }
 
 LinearModel linearize(const FlightModel& model, const OperatingPoint& point, const Selection& sel) {

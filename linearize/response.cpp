@@ -17,13 +17,12 @@ std::vector<std::vector<double>> fly(const simulator::Scenario& sc, const Operat
   simulator::Scenario s = sc;
   s.environment.turbulence.model = environment::TurbulenceModel::none;
   s.end_time_s = p.t_s + duration_s;
-  const environment::Planet& planet = s.environment.planet;
-  const std::vector<double> y0 = from_flight_states<double>(planet, p.t_s, x_start);
+  const std::vector<double> y0 = from_flight_states<double>(s.environment, p.t_s, x_start);
   models::VehicleRunState state = s.vehicle->make_run_state(p.parameters, s.dml_perturbations);
   std::vector<std::vector<double>> xs;
   simulator::run_states(s, p.t_s, y0, state,
                         [&](double t, std::span<const double> y, const models::VehicleRunState&) {
-                          xs.push_back(to_flight_states<double>(planet, t, y));
+                          xs.push_back(to_flight_states<double>(s.environment, t, y));
                         });
   return xs;
 }

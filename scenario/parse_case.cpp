@@ -8,6 +8,7 @@
 #include "scenario/case_schema.hpp"
 #include "scenario/case_spec.hpp"
 
+#include "core/figure.hpp"
 #include "core/geodesy.hpp"
 #include "core/rotation.hpp"
 #include "core/units.hpp"
@@ -197,6 +198,11 @@ CaseSpec parse_case(const std::string& id_or_path, const std::vector<Override>& 
   // The flat figure is the tangent plane at the initial point.
   c.environment.planet.figure.origin_latitude_rad = c.initial.latitude_rad;
   c.environment.planet.figure.origin_longitude_rad = c.initial.longitude_rad;
+  // The position state is measured from the initial point (models/eom/rigid_body.hpp); at
+  // t = 0 ECI coincides with the planet-fixed frame.
+  c.environment.position_origin_eci_m =
+      fixed_from_position(c.environment.planet.figure, c.initial.latitude_rad,
+                          c.initial.longitude_rad, c.initial.altitude_m);
   read_solver(cf, c.solver);
   c.vehicle = read_vehicle(cf, c.id, c.initial);
   c.events = read_events(cf);

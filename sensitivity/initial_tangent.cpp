@@ -37,7 +37,7 @@ constexpr std::array<double, kFields> kSteps = {1e-3, 1e-3, 100.0, 1.0,  1.0,  1
                                                 1e-3, 1e-3, 1e-3,  1e-3, 1e-3, 1e-3};
 
 std::vector<double> rigid_state(eom::InitialCondition ic, const simulator::Scenario& sc) {
-  std::vector<double> y = eom::initial_state(ic, *sc.vehicle, sc.environment.planet);
+  std::vector<double> y = eom::initial_state(ic, *sc.vehicle, sc.environment);
   y.resize(eom::kRigidBodyStates);
   return y;
 }

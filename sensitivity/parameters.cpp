@@ -119,6 +119,10 @@ Problem make_problem(const std::string& case_path, const std::vector<runner::Ove
         (p.nominal.trim || p.nominal.steady_trim) && runner::is_dml_parameter(name) && !retrim
             ? on_trim_tangent(p.nominal, name, par.step)
             : PerturbedScenarios{build(par.nominal + par.step), build(par.nominal - par.step)};
+    // Their f is differenced at the nominal's states, which mean the same positions only when
+    // measured from the same origin.
+    ps.plus.environment.position_origin_eci_m = p.nominal.environment.position_origin_eci_m;
+    ps.minus.environment.position_origin_eci_m = p.nominal.environment.position_origin_eci_m;
     if (ps.plus.time_events.size() != p.nominal.time_events.size() ||
         ps.minus.time_events.size() != p.nominal.time_events.size()) {
       refuse(name, "changes which events the case has");

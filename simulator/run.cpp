@@ -170,7 +170,7 @@ void add_turbulence_noise(events::RunLoop& loop, const environment::Turbulence& 
 }  // namespace
 
 std::vector<double> initial_state(const Scenario& sc) {
-  std::vector<double> y0 = eom::initial_state(sc.initial, *sc.vehicle, sc.environment.planet);
+  std::vector<double> y0 = eom::initial_state(sc.initial, *sc.vehicle, sc.environment);
   if (sc.environment.turbulence.active()) {
     const auto x0 = environment::dryden_initial_states(sc.environment.turbulence);
     y0.insert(y0.end(), x0.begin(), x0.end());

@@ -12,12 +12,15 @@
 namespace gnomon::linearize {
 namespace {
 
-environment::Planet planet_of(Shape shape) {
-  environment::Planet p;
+// With the position state measured from a point near the sample's, as a case measures it.
+eom::Environment env_of(Shape shape) {
+  eom::Environment env;
+  environment::Planet& p = env.planet;
   p.figure.shape = shape;
   p.figure.origin_latitude_rad = 0.6;
   p.figure.origin_longitude_rad = -1.3;
-  return p;
+  env.position_origin_eci_m = fixed_from_position(p.figure, 0.6, -1.3, 3000.0);
+  return env;
 }
 
 std::vector<double> sample_state() {
@@ -28,7 +31,7 @@ std::vector<double> sample_state() {
 class ByFigure : public ::testing::TestWithParam<Shape> {};
 
 TEST_P(ByFigure, RoundTripReturnsTheFlightStates) {
-  const environment::Planet p = planet_of(GetParam());
+  const eom::Environment p = env_of(GetParam());
   const std::vector<double> x = sample_state();
   const std::vector<double> y = from_flight_states<double>(p, 7.5, x);
   ASSERT_EQ(y.size(), eom::kRigidBodyStates + 1);
@@ -42,7 +45,7 @@ TEST_P(ByFigure, RoundTripReturnsTheFlightStates) {
 // d/dt to_flight_states(y(t), t) by a central difference along y' = ydot (any ydot: the map is
 // purely kinematic) against flight_state_rates.
 TEST_P(ByFigure, RatesAreTheTimeDerivativeOfTheMap) {
-  const environment::Planet p = planet_of(GetParam());
+  const eom::Environment p = env_of(GetParam());
   const double t = 3.0;
   const std::vector<double> y = from_flight_states<double>(p, t, sample_state());
   std::vector<double> ydot(y.size());
@@ -73,20 +76,20 @@ INSTANTIATE_TEST_SUITE_P(Figures, ByFigure,
 
 // Flying north at 100 m/s, level, on a sphere: lat' = V / (R + h), lon' = 0, h' = 0.
 TEST(FlightStateRates, NorthOnASphere) {
-  environment::Planet p = planet_of(Shape::sphere);
-  p.rotation_rate_rad_s = 0.0;
+  eom::Environment p = env_of(Shape::sphere);
+  p.planet.rotation_rate_rad_s = 0.0;
   const double h = 1000.0;
   const std::vector<double> x = {0.3, 0.2, h, 100.0, 0, 0, 0, 0, 0, 0, 0, 0};
   const std::vector<double> y = from_flight_states<double>(p, 0.0, x);
   std::vector<double> ydot(y.size(), 0.0);
   for (int i = 0; i < 3; ++i) ydot[eom::kPosition + i] = y[eom::kVelocity + i];
   const std::vector<double> r = flight_state_rates<double>(p, 0.0, y, ydot);
-  EXPECT_NEAR(r[kLatitude], 100.0 / (p.figure.radius_m + h), 1e-15);
+  EXPECT_NEAR(r[kLatitude], 100.0 / (p.planet.figure.radius_m + h), 1e-15);
   EXPECT_NEAR(r[kLongitude], 0.0, 1e-15);
   EXPECT_NEAR(r[kAltitude], 0.0, 1e-9);
   // Held at rest in inertial space, the body pitches up relative to NED, which turns nose-down
   // about east at lat' as it is carried north: theta' = +V / (R + h).
-  EXPECT_NEAR(r[kTheta], 100.0 / (p.figure.radius_m + h), 1e-15);
+  EXPECT_NEAR(r[kTheta], 100.0 / (p.planet.figure.radius_m + h), 1e-15);
   EXPECT_NEAR(r[kU], 0.0, 1e-12);
 }
 

@@ -3,9 +3,12 @@
 // forms, a perturbation flown nonlinearly against the linear model (second order), bad names.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
+#include "core/wgs84.hpp"
 #include "linearize/linear_model.hpp"
 #include "linearize/response.hpp"
 #include "scenario/scenario_builder.hpp"
@@ -65,14 +68,41 @@ Eigen::MatrixXd finite_differences(const FlightModel& m, const std::vector<doubl
 
 // |exact - fd| <= 1e-6 |exact| + 1e-9 * (the row's largest |entry|), entry by entry.
 void expect_agree(const Eigen::MatrixXd& exact, const Eigen::MatrixXd& fd, Eigen::Index first_row,
-                  Eigen::Index rows) {
+                  Eigen::Index rows, const Eigen::VectorXd& extra_floor = {}) {
   for (Eigen::Index i = first_row; i < first_row + rows; ++i) {
     const double scale = exact.row(i).cwiseAbs().maxCoeff();
     for (Eigen::Index j = 0; j < exact.cols(); ++j) {
-      EXPECT_LE(std::abs(exact(i, j) - fd(i, j)), 1e-6 * std::abs(exact(i, j)) + 1e-9 * scale)
+      const double floor = 1e-9 * scale + (extra_floor.size() ? extra_floor[j] : 0.0);
+      EXPECT_LE(std::abs(exact(i, j) - fd(i, j)), 1e-6 * std::abs(exact(i, j)) + floor)
           << "row " << i << " column " << j << ": exact " << exact(i, j) << " fd " << fd(i, j);
     }
   }
+}
+
+// The output columns include rows whose derivatives by the position and the attitude cancel to
+// zero (the air data by the attitude, the altitude by the latitude), and there both sides keep
+// the rounding of the Earth-centred frame the state is integrated in, per column j of row i:
+// - AD: d(position)/d(latitude or longitude) is some R = 6.4e6 m/rad in Earth-centred axes, held
+//   in doubles to eps R, so 4 eps R |d row / d altitude| remains;
+// - the differences: the body velocity passes through ECI axes, where the Earth's rotation adds
+//   omega R (465 m/s), so every evaluation rounds it by about eps (|v| + omega R), which the
+//   central difference divides by 2 h_j, times the row's derivative by the body velocity.
+Eigen::VectorXd earth_frame_rounding(const Eigen::MatrixXd& exact, Eigen::Index i,
+                                     const std::vector<double>& x0,
+                                     const std::vector<double>& steps) {
+  constexpr double kEps = std::numeric_limits<double>::epsilon();
+  const double speed = std::hypot(x0[kU], x0[kV], x0[kW]);
+  const double v_rounding = 4.0 * kEps * (speed + wgs84::omega_earth * wgs84::a);
+  const double by_velocity =
+      std::max({std::abs(exact(i, kU)), std::abs(exact(i, kV)), std::abs(exact(i, kW))});
+  Eigen::VectorXd floor(exact.cols());
+  for (Eigen::Index j = 0; j < exact.cols(); ++j) {
+    floor[j] = v_rounding * by_velocity / (2.0 * steps[static_cast<std::size_t>(j)]);
+    if (j == kLatitude || j == kLongitude) {
+      floor[j] += 4.0 * kEps * wgs84::a * std::abs(exact(i, kAltitude));
+    }
+  }
+  return floor;
 }
 
 TEST(Linearize, StateAndInputJacobianMatchesCentralDifferences) {
@@ -91,8 +121,11 @@ TEST(Linearize, OutputColumnJacobianMatchesCentralDifferences) {
   const Eigen::MatrixXd exact = c.model.jacobian(x0, u0);
   const Eigen::MatrixXd fd = finite_differences(c.model, x0, u0);
   const auto nx = static_cast<Eigen::Index>(x0.size());
+  const std::vector<double> steps = fd_steps(x0, u0.size());
   // Every column but time (row nx), whose derivative is zero by construction.
-  expect_agree(exact, fd, nx + 1, static_cast<Eigen::Index>(c.model.num_columns()) - 1);
+  for (Eigen::Index i = nx + 1; i < nx + static_cast<Eigen::Index>(c.model.num_columns()); ++i) {
+    expect_agree(exact, fd, i, 1, earth_frame_rounding(exact, i, x0, steps));
+  }
 }
 
 // The vehicle's own columns (surface deflections, throttle) are outputs too. In case 11 the

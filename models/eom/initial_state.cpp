@@ -11,11 +11,13 @@
 namespace gnomon::eom {
 
 std::vector<double> initial_state(const InitialCondition& ic, const models::Vehicle& vehicle,
-                                  const environment::Planet& planet) {
+                                  const Environment& env) {
+  const environment::Planet& planet = env.planet;
   const Figure& figure = planet.figure;
-  const Vec3<double> r =
-      fixed_from_position(figure, ic.latitude_rad, ic.longitude_rad, ic.altitude_m);
   // At t = 0 ECI coincides with ECEF.
+  const Vec3<double> r_state =
+      position_state(env, 0.0, ic.latitude_rad, ic.longitude_rad, ic.altitude_m);
+  const Vec3<double> r = eci_of_state(env, r_state);
   const Mat3<double> c_ned_ecef = ned_from_fixed(figure, ic.latitude_rad, ic.longitude_rad);
   const Vec3<double> omega_earth(0.0, 0.0, planet.rotation_rate_rad_s);
   const Vec3<double> v = c_ned_ecef.transpose() * ic.velocity_ned_m_s + omega_earth.cross(r);
@@ -47,7 +49,7 @@ std::vector<double> initial_state(const InitialCondition& ic, const models::Vehi
   }
   std::vector<double> y(eom::kRigidBodyStates);
   for (int i = 0; i < 3; ++i) {
-    y[eom::kPosition + i] = r[i];
+    y[eom::kPosition + i] = r_state[i];
     y[eom::kVelocity + i] = v[i];
     y[eom::kOmega + i] = w[i];
   }

@@ -4,7 +4,6 @@
 
 #include <Eigen/Dense>
 
-#include "models/environment/planet.hpp"
 #include "models/vehicles/vehicle.hpp"
 
 namespace gnomon::eom {
@@ -22,9 +21,12 @@ struct InitialCondition {
   enum class RateFrame { eci, ecef, ned, wander_azimuth } body_rate_frame = RateFrame::eci;
 };
 
-// The rigid-body state (plus the vehicle's own states) at t = 0, when ECI coincides with ECEF.
-// On the flat figure the planet's origin must be the initial point (the runner sets it).
+struct Environment;  // models/eom/rigid_body.hpp
+
+// The rigid-body state (plus the vehicle's own states) at t = 0, when ECI coincides with ECEF,
+// with its position measured from env.position_origin_eci_m. On the flat figure the planet's
+// origin must be the initial point (the runner sets it).
 std::vector<double> initial_state(const InitialCondition& ic, const models::Vehicle& vehicle,
-                                  const environment::Planet& planet = {});
+                                  const Environment& env);
 
 }  // namespace gnomon::eom

@@ -2,8 +2,8 @@
 // Six-degree-of-freedom equations of motion of a rigid body over the rotating WGS-84 Earth.
 //
 // State (SI), in this order:
-//   r      ECI position of the body point that is the CM at the initial vehicle states
-//                                                          [0..2]   m
+//   r      ECI position of the body point that is the CM at the initial vehicle states,
+//          less Environment::position_origin_eci_m              [0..2]   m
 //   v      ECI (inertial) velocity of the body point at the CM [3..5] m/s
 //   q      attitude of the body relative to ECI, scalar 1st [6..9]
 //   omega  body rate relative to ECI, body axes            [10..12] rad/s
@@ -12,8 +12,17 @@
 //   (models/environment/turbulence.hpp; environment::kTurbulenceStates of them).
 //
 // Translation is integrated in ECI, where Newton's law needs no apparent forces; rotation in
-// body axes with the full inertia tensor. ECI coincides with ECEF at t = 0 and ECEF turns by
-// omega_earth * t about z (no precession or nutation), as the NASA reference data do.
+// body axes with the full inertia tensor.
+//
+// The position is integrated from an origin near the start rather than from the planet's
+// centre. A double holding 6.4e6 m is rounded to 9.3e-10 m; an altitude-hold loop turns that
+// rounding, which moves by a step whenever the position crosses one, into a pitching moment
+// that scatters from run to run by far more than a small parameter change moves it
+// (docs/sensitivity.md, "Checks"). From an origin the state holds kilometres, rounded to
+// picometres, and the altitude is taken from origin + state in extended precision
+// (precise_altitude in core/figure.hpp), so it is as smooth in the state as the state is. ECI
+// coincides with ECEF at t = 0 and ECEF turns by omega_earth * t about z (no precession or
+// nutation), as the NASA reference data do.
 //
 // For every vehicle but the rocket that body point is the CM. A rocket's CM moves forward
 // through its body as it burns and jumps forward when it stages; the vehicle reports where
@@ -56,6 +65,9 @@ struct Environment {
   environment::Planet planet;
   // Its states follow the vehicle's. A state without them (the trim's) flies the mean wind.
   environment::Turbulence turbulence;
+  // The ECI point the position state is measured from (above): the initial position, set when
+  // the case is read; zero measures it from the planet's centre.
+  Eigen::Vector3d position_origin_eci_m = Eigen::Vector3d::Zero();
 };
 
 // Where the turbulence states start in y, or 0 when this state has none.
@@ -96,6 +108,58 @@ Vec3<T> vec3_at(std::span<const T> y, std::size_t i) {
   return Vec3<T>(y[i], y[i + 1], y[i + 2]);
 }
 
+// Where a position state r_from_origin is at time t: ECI, the planet-fixed frame and on the
+// figure. The altitude's value is taken again from origin + state unrounded (precise_altitude);
+// its derivatives, which the rounding does not reach, are the double formula's.
+// The ECI position a position state stands for, rounded to a double as every use of it in the
+// equations rounds it (initial_state and the linear models take their Earth-rate terms from this
+// very value, so those terms cancel as they did when the state held it).
+template <class T>
+Vec3<T> eci_of_state(const Environment& env, const Vec3<T>& r_from_origin) {
+  Vec3<T> r = r_from_origin;
+  for (int i = 0; i < 3; ++i) r[i] += env.position_origin_eci_m[i];
+  return r;
+}
+
+template <class T>
+void place(const Environment& env, double t, const Vec3<T>& r_from_origin, Vec3<T>& r_eci,
+           Mat3<T>& c_ecef_eci, Vec3<T>& r_ecef, Geodetic<T>& position) {
+  const Eigen::Vector3d& origin = env.position_origin_eci_m;
+  const double rate = env.planet.rotation_rate_rad_s;
+  r_eci = eci_of_state(env, r_from_origin);
+  c_ecef_eci = ecef_from_eci(T(t), rate);
+  r_ecef = c_ecef_eci * r_eci;
+  position = position_from_fixed(env.planet.figure, r_ecef);
+  using X = long double;
+  Vec3<X> r_eci_x;
+  for (int i = 0; i < 3; ++i) r_eci_x[i] = X(origin[i]) + X(value_of(r_from_origin[i]));
+  const Vec3<X> r_ecef_x = ecef_from_eci(X(t), rate) * r_eci_x;
+  set_value(position.altitude_m,
+            precise_altitude(env.planet.figure, r_ecef_x, value_of(position.latitude_rad)));
+}
+
+// The position state of a point given on the figure, at time t: its ECI position less the
+// origin. The difference is formed in extended precision, so the state does not carry the
+// rounding of an Earth-centred double, which place() would read back as a step in altitude.
+template <class T>
+Vec3<T> position_state(const Environment& env, double t, const T& latitude_rad,
+                       const T& longitude_rad, const T& altitude_m) {
+  const Figure& figure = env.planet.figure;
+  const double rate = env.planet.rotation_rate_rad_s;
+  const Eigen::Vector3d& origin = env.position_origin_eci_m;
+  Vec3<T> r = ecef_from_eci(T(t), rate).transpose() *
+              fixed_from_position(figure, latitude_rad, longitude_rad, altitude_m);
+  using X = long double;
+  const Vec3<X> r_x = ecef_from_eci(X(t), rate).transpose() *
+                      fixed_from_position(figure, X(value_of(latitude_rad)),
+                                          X(value_of(longitude_rad)), X(value_of(altitude_m)));
+  for (int i = 0; i < 3; ++i) {
+    r[i] -= origin[i];
+    set_value(r[i], static_cast<double>(r_x[i] - X(origin[i])));
+  }
+  return r;
+}
+
 // Fills the flight condition (everything a vehicle may use) from the state. `run` is this run's
 // parameters and scratch; it must outlive the snapshot.
 template <class T>
@@ -114,19 +178,16 @@ void flight_condition(const Environment& env, const models::Vehicle& vehicle,
   // The ODE methods let |q| drift slightly; the attitude they mean is the normalised one.
   q /= q.norm();
   s.c_body_eci = dcm_from_quaternion(q);
-  s.r_eci = vec3_at(y, kPosition);
+  Vec3<T> r_from_origin = vec3_at(y, kPosition);
   if (vehicle.cm_moves_in_body()) {
     s.cm_shift_body = vehicle.cm_shift_body_m(fc.vehicle_states, run);
-    s.r_eci += s.c_body_eci.transpose() * s.cm_shift_body;
+    r_from_origin += s.c_body_eci.transpose() * s.cm_shift_body;
   }
   const environment::Planet& planet = env.planet;
   const Figure& figure = planet.figure;
   fc.rotation_rate_rad_s = planet.rotation_rate_rad_s;
   s.v_eci = vec3_at(y, kVelocity);
-  s.c_ecef_eci = ecef_from_eci(T(t), planet.rotation_rate_rad_s);
-  s.r_ecef = s.c_ecef_eci * s.r_eci;
-
-  fc.position = position_from_fixed(figure, s.r_ecef);
+  place(env, t, r_from_origin, s.r_eci, s.c_ecef_eci, s.r_ecef, fc.position);
   const T& lat = fc.position.latitude_rad;
   const T& h = fc.position.altitude_m;
   s.c_ned_ecef = ned_from_fixed(figure, lat, fc.position.longitude_rad);

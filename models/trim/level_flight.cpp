@@ -206,7 +206,7 @@ TrimEvaluation evaluate_level(const eom::Environment& env, const models::Vehicle
                               std::vector<double>& signal_values) {
   eom::InitialCondition ic = ic_in;
   ic.euler_rad[1] = x[0];
-  const std::vector<double> y = eom::initial_state(ic, vehicle);
+  const std::vector<double> y = eom::initial_state(ic, vehicle, env);
   const std::vector<double> dy = state_derivative_wrt_pitch(ic, y);
   models::VehicleRunState run =
       vehicle.make_run_state(level_parameters(d, parameters, x[1], x[2]), perturbations);
@@ -304,7 +304,7 @@ LevelFlightTrim trim_level_flight(const eom::Environment& env, const models::Veh
   t.parameters[d.controls[1].slot] = x[2];
   eom::InitialCondition ict = ic;
   ict.euler_rad[1] = x[0];
-  const std::vector<double> y = eom::initial_state(ict, vehicle);
+  const std::vector<double> y = eom::initial_state(ict, vehicle, env);
   std::vector<double> yd(y.size());
   const models::VehicleRunState run =
       vehicle.make_run_state(level_parameters(d, parameters, x[1], x[2]), perturbations);

@@ -113,7 +113,7 @@ struct Problem {
 
   Point evaluate(const Eigen::VectorXd& x) const {
     const eom::InitialCondition ic = initial(x);
-    const std::vector<double> y = eom::initial_state(ic, vehicle, env.planet);
+    const std::vector<double> y = eom::initial_state(ic, vehicle, env);
     std::vector<double> ydot(y.size());
     const models::VehicleRunState run = vehicle.make_run_state(run_parameters(x), perturbations);
     Point p;

@@ -28,8 +28,8 @@ inline simulator::Scenario tight(simulator::Scenario sc, double rtol) {
 // Runge-Kutta method is the same for every p, so the runs' discretisation error is a smooth
 // function of p and differences to nothing. Events are still located: time events stop the
 // steps, state events are found by root finding, and the grid restarts at each. The steps are
-// erk-compensated's, whose compensated sums keep the rounding of y + dy (half an ulp of an
-// Earth-centred position per step) from adding up over the run, as it does with ERKStep.
+// erk-compensated's, whose compensated sums keep the rounding of y + dy (half an ulp of the
+// state per step) from adding up over the run, as it does with ERKStep.
 inline constexpr const char* kReferenceTable = "ARKODE_FEHLBERG_13_7_8";
 inline simulator::Scenario fixed_step(simulator::Scenario sc, double step_s) {
   sc.solver.method = solvers::Method::erk_compensated;

@@ -121,14 +121,12 @@ TEST(SensitivityFdSlow, Case09) {
 // depend on the distance to the event; on a fixed grid those rows are bitwise the same in every
 // run, so the command time takes a small step (5 ms) and the sixth-order differences, which the
 // row 0.1 s after the event needs (docs/sensitivity.md, Checks). Fails today in the command
-// time's columns after the event (4.2 times the allowance) and the centre of gravity's
-// pitching moment (43.9), by what the reference's own noise explains (docs, Checks). With
-// ERKStep's plain sums instead of erk-compensated it was 10.2 and 94, and grew with the grid's
-// number of steps (27.6 and 406 at steps of 2.5e-4 s, 4.3 and 48.5 at 5e-3 s; at 1e-2 s the
-// command time's 5 ms step is shorter than a grid step, and at 2e-2 s the explicit method is
-// unstable). What remains is in the runs at any grid: the altitude the autopilot reads carries
-// the Earth-centred position's rounding (1e-9 m), which the altitude-hold loop turns into
-// ±2e-4 N m in the pitching moment (docs/sensitivity.md, Checks).
+// time's lateral columns at that row (3.3 times the allowance), where the differences do not
+// settle with the step or the grid (docs, Checks). The centre of gravity, which failed at 43.9
+// while the position state was Earth-centred (the altitude the autopilot reads then carried
+// the position's rounding, 1e-9 m, which the altitude-hold loop turned into +-2e-4 N m in the
+// pitching moment), passes at 0.18 since it is measured from the initial point
+// (docs/position-state.md).
 FdCheck check_13p1() {
   return {"atmos_13p1",
           {{"initial.altitude_ft", 0.3},

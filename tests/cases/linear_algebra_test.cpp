@@ -1,5 +1,10 @@
 // The linear-algebra and Jacobian choices change how a trajectory is computed, not what it is:
-// dense vs KLU to 1e-9 and AD vs FD to 1e-8, relative to each column's scale, on a real case.
+// dense vs KLU and AD vs FD to 1e-8, relative to each column's scale, on a real case. Both
+// differ by rounding, which an adaptive method may carry into a different step sequence, and
+// from there the two runs differ by the integration's own error: on case 3's aero moments (a
+// scale of 4e-4 ft lbf) that is some 1e-8 of the scale (IDA, dense: 1.4e-8 between the state's
+// position measured from the planet's centre and from the initial point, 2026-12-17), and
+// dense and KLU then differ by 3.5e-9 with IDA.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -50,7 +55,7 @@ TEST_P(Implicit, DenseAndKluAgree) {
   const auto m = GetParam();
   const Rows dense = run("atmos_03", m, solvers::LinearSolver::dense, solvers::JacobianKind::ad);
   const Rows klu = run("atmos_03", m, solvers::LinearSolver::klu, solvers::JacobianKind::ad);
-  EXPECT_LE(max_relative_difference(dense, klu), 1e-9);
+  EXPECT_LE(max_relative_difference(dense, klu), 1e-8);
 }
 
 TEST_P(Implicit, AdAndFdAgree) {

@@ -15,12 +15,14 @@ expect_fail 2 '^gnomon run: --table: "ARKODE_DORMAND_PRINCE_7_4_5" is not a tabl
 expect_fail 2 '^gnomon run: --table: cvode-bdf takes no Butcher table' -- run atmos_01 --table ARKODE_FEHLBERG_13_7_8
 expect_fail 2 '^gnomon run: --table: ARKODE_KNOTH_WOLKE_3_3 has no embedded method: erk-compensated takes it with --dt only$' -- run atmos_01 --solver erk-compensated --table ARKODE_KNOTH_WOLKE_3_3
 
-# The sphere dropped past the ground: CVODE's step collapses ("t + h = t") before it fails.
-# SUNDIALS' warnings are counted into the one error line, never printed raw.
+# The sphere dropped past the ground falls through the planet's centre at t = 897 s, where
+# gravity has no limit: CVODE either collapses its step ("t + h = t", its warnings counted into
+# the one error line, never printed raw) or runs out of steps, by how the position's error
+# weights round there; either way one line, exit 1, and the rows so far kept aside.
 err=$("$GNOMON" run atmos_01 --end 1000 -o out/past.csv 2>&1 >/dev/null)
 rc=$?
-if [ "$rc" -ne 1 ] || [ "$(printf '%s\n' "$err" | wc -l)" -ne 1 ] ||
-   ! printf '%s' "$err" | grep -q -E 'cvode-bdf: CVode failed at t = 897\.[0-9]+: .*; [0-9]+ solver warnings before it, the first: CVode: Internal t = 897\.[0-9]+ and h = .* are such that t \+ h = t'; then
+if [ "$rc" -ne 1 ] || [ "$(printf '%s\n' "$err" | wc -l)" -ne 1 ] || [ ! -s out/past.csv.partial ] ||
+   ! printf '%s' "$err" | grep -q -E 'cvode-bdf: (CVode failed at t = 897\.[0-9]+: .*; [0-9]+ solver warnings before it, the first: CVode: Internal t = 897\.[0-9]+ and h = .* are such that t \+ h = t|more than max_steps = [0-9]+ steps without reaching the next output time, at t = 897\.[0-9]+; [0-9]+ rows so far kept in out/past\.csv\.partial, out/past\.csv not replaced)'; then
   echo "FAIL: past the ground (exit $rc): $err"; fails=$((fails + 1))
 else
   echo "ok: past the ground -> $rc: $err"

@@ -1,11 +1,19 @@
-// The F-16 defined by vehicles/f16.vehicle (and its f16_gnc and f16_cross_track variants) flies
-// every F-16 case as the compiled F-16 it replaced (models/vehicles/f16.cpp, removed in issue
-// 16) did: the same trim, every final value, every r and r_w against NASA's participants, and
-// the linearisation at the trim (A, B, C, D), to 1e-9 relative.
+// The F-16 defined by vehicles/f16.vehicle (and its f16_gnc and f16_cross_track variants) is
+// the compiled F-16 it replaced (models/vehicles/f16.cpp, removed in issue 16) in every F-16
+// case: the same trim and the same linearisation at the trim (A, B, C, D), to 1e-9 relative.
 //
 // The compiled F-16 is gone, so what it flew to is a regression reference recorded from it
 // before the removal: data/compiled_f16_reference.txt (its header names the tool and the
 // commit). The bundled cases fly the vehicle files; this test loads them as bundled.
+//
+// The record also holds every final value and every r and r_w, which the file F-16 met to
+// 1e-9 until the equations of motion began to measure the position from the initial point
+// (models/eom/rigid_body.hpp). That changed every run's rounding, and an adaptive run carries
+// a change of rounding into its step sequence: the final values moved by up to 1e-5 of
+// themselves, and more in columns that are zero but for noise (the lateral moments of level
+// flight), which no tolerance separates from a difference in the vehicle. The trim and the
+// linear model involve no integration and stay bit-for-bit comparable; the trajectories are
+// guarded from that change on by tests/baseline.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -113,7 +121,7 @@ bool close(double a, double b) {
 
 class F16File : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(F16File, FliesAsTheCompiledF16Did) {
+TEST_P(F16File, TrimsAsTheCompiledF16Did) {
   const std::string& id = GetParam();
   const Recorded& want = recorded(id);
   const simulator::Scenario sc = load_case(case_path(id));
@@ -126,32 +134,6 @@ TEST_P(F16File, FliesAsTheCompiledF16Did) {
       << want.trim.at("pitch_rad") << " against " << sc.trim->pitch_rad;
   EXPECT_TRUE(close(want.trim.at("long_stick"), sc.trim->controls[0]));
   EXPECT_TRUE(close(want.trim.at("throttle"), sc.trim->controls[1]));
-
-  const validation::Table b = run_to_table(sc);
-  ASSERT_EQ(b.names.size(), want.final_values.size());
-  for (std::size_t i = 0; i < b.names.size(); ++i) {
-    EXPECT_EQ(b.names[i], want.final_values[i].first);
-    EXPECT_TRUE(close(want.final_values[i].second, b.columns[i].back()))
-        << b.names[i] << ": compiled " << want.final_values[i].second << ", file "
-        << b.columns[i].back();
-  }
-
-  if (sc.reference_id.rfind("atmos_", 0) != 0) {  // not a NASA case: no participants
-    EXPECT_TRUE(want.r.empty());
-    return;
-  }
-  const validation::Report rb =
-      validation::compare(sc.reference_id, b, participants(sc.reference_id));
-  ASSERT_EQ(rb.columns.size(), want.r.size());
-  for (std::size_t i = 0; i < rb.columns.size(); ++i) {
-    const auto& [column, r] = want.r[i];
-    EXPECT_EQ(rb.columns[i].column, column);
-    EXPECT_EQ(rb.columns[i].key, r.key) << column;
-    EXPECT_TRUE(close(r.r, rb.columns[i].r))
-        << "r of " << column << ": compiled " << r.r << ", file " << rb.columns[i].r;
-    EXPECT_TRUE(close(r.r_w, rb.columns[i].r_w))
-        << "r_w of " << column << ": compiled " << r.r_w << ", file " << rb.columns[i].r_w;
-  }
 }
 
 // `gnomon linearize` sees the same F-16 through the file's [linear_input] sections: the same

@@ -48,7 +48,7 @@ std::size_t parameter(const simulator::Scenario& sc, const std::string& name) {
 eom::Snapshot<double> snapshot(const simulator::Scenario& sc, const models::Vehicle& vehicle,
                                const models::VehicleRunState& run,
                                const eom::InitialCondition& ic) {
-  const std::vector<double> y = eom::initial_state(ic, vehicle);
+  const std::vector<double> y = eom::initial_state(ic, vehicle, sc.environment);
   std::vector<double> yd(y.size());
   eom::Snapshot<double> s;
   eom::derivatives<double>(sc.environment, vehicle, run, 0.0, y, yd, s);
@@ -142,7 +142,7 @@ TEST(F16Physics, CrossTrackRate) {
   const models::VehicleRunState run = sc.vehicle->make_run_state(p);
   eom::InitialCondition ic = sc.initial;
   ic.velocity_ned_m_s = Eigen::Vector3d(100.0, 30.0, 0.0);
-  const std::vector<double> y = eom::initial_state(ic, *sc.vehicle);
+  const std::vector<double> y = eom::initial_state(ic, *sc.vehicle, sc.environment);
   std::vector<double> yd(y.size());
   eom::Snapshot<double> s;
   eom::derivatives<double>(sc.environment, *sc.vehicle, run, 0.0, y, yd, s);
@@ -163,7 +163,7 @@ TEST(F16Physics, AdJacobianMatchesFiniteDifferences) {
   ic.body_rate_rad_s = Eigen::Vector3d(0.01, -0.02, 0.005);
   // Away from beta = 0, where F16_aero's |beta| tables have a kink.
   ic.euler_rad[0] = 46.0 * units::deg;
-  std::vector<double> y = eom::initial_state(ic, *sc.vehicle);
+  std::vector<double> y = eom::initial_state(ic, *sc.vehicle, sc.environment);
   const auto names = sc.vehicle->vehicle_state_names();
   const auto track = std::find(names.begin(), names.end(), "cross_track_m");
   ASSERT_NE(track, names.end());
@@ -204,7 +204,7 @@ TEST(F16Physics, AdJacobianMatchesFiniteDifferences) {
 
 TEST(F16Physics, DoubleRightHandSideAllocatesNothing) {
   const simulator::Scenario sc = scenario("atmos_15");
-  const std::vector<double> y = eom::initial_state(sc.initial, *sc.vehicle);
+  const std::vector<double> y = eom::initial_state(sc.initial, *sc.vehicle, sc.environment);
   std::vector<double> yd(y.size());
   const models::VehicleRunState run = sc.vehicle->make_run_state(sc.vehicle_parameters);
   eom::Snapshot<double> s;

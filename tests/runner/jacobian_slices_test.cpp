@@ -45,7 +45,7 @@ TEST(JacobianSlices, WiderThanTheAdTypeGetsEveryColumn) {
   auto vehicle = std::make_shared<Chain>();
   eom::InitialCondition ic;
   ic.altitude_m = 1000.0;
-  const std::vector<double> y = eom::initial_state(ic, *vehicle);
+  const std::vector<double> y = eom::initial_state(ic, *vehicle, eom::Environment{});
   ASSERT_EQ(y.size(), eom::kRigidBodyStates + kOwnStates);
 
   const models::VehicleRunState state = vehicle->make_run_state();

@@ -25,7 +25,7 @@ class Inert : public models::VehicleBase<Inert> {
 // The body rate relative to the Earth, body axes: the state's inertial rate less the Earth's
 // rate resolved in body axes through the state's own quaternion.
 Eigen::Vector3d rate_wrt_earth(const InitialCondition& ic) {
-  const auto y = initial_state(ic, Inert{});
+  const auto y = initial_state(ic, Inert{}, Environment{});
   const Vec4<double> q(y[kQuaternion], y[kQuaternion + 1], y[kQuaternion + 2], y[kQuaternion + 3]);
   const Eigen::Vector3d w(y[kOmega], y[kOmega + 1], y[kOmega + 2]);
   // ECI coincides with ECEF at t = 0.
