@@ -108,9 +108,6 @@ Vec3<T> vec3_at(std::span<const T> y, std::size_t i) {
   return Vec3<T>(y[i], y[i + 1], y[i + 2]);
 }
 
-// Where a position state r_from_origin is at time t: ECI, the planet-fixed frame and on the
-// figure. The altitude's value is taken again from origin + state unrounded (precise_altitude);
-// its derivatives, which the rounding does not reach, are the double formula's.
 // The ECI position a position state stands for, rounded to a double as every use of it in the
 // equations rounds it (initial_state and the linear models take their Earth-rate terms from this
 // very value, so those terms cancel as they did when the state held it).
@@ -121,6 +118,9 @@ Vec3<T> eci_of_state(const Environment& env, const Vec3<T>& r_from_origin) {
   return r;
 }
 
+// Where a position state r_from_origin is at time t: ECI, the planet-fixed frame and on the
+// figure. The altitude's value is taken again from origin + state unrounded (precise_altitude);
+// its derivatives, which the rounding does not reach, are the double formula's.
 template <class T>
 void place(const Environment& env, double t, const Vec3<T>& r_from_origin, Vec3<T>& r_eci,
            Mat3<T>& c_ecef_eci, Vec3<T>& r_ecef, Geodetic<T>& position) {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/rotation.hpp"
@@ -91,6 +92,49 @@ TEST(InitialState, WanderAzimuthEqualsNedOnTheEquator) {
   const Eigen::Vector3d wander = rate_wrt_earth(ic);
   EXPECT_LT((ned - wander).norm(), 1e-18);
   EXPECT_GT(ned.norm(), 1e-5);
+}
+
+// The altitude the equations read back from position states built for altitudes 1e-10 m apart,
+// 7.5 s into the Earth's turn (models/eom/rigid_body.hpp): the largest error of its steps, and
+// of its value. Measured from a nearby origin the steps are 1e-10 m to 1e-12 m; measured from
+// the planet's centre the state's own rounding (9.3e-10 m) is in them, which is what the origin
+// is for. The value keeps a bias of some 1e-11 m, the same for every altitude: the ellipsoid's
+// constants, 1 - e^2 among them, are doubles.
+struct ReadBack {
+  double step_error = 0.0;
+  double value_error = 0.0;
+};
+
+ReadBack altitude_read_back(const Eigen::Vector3d& origin) {
+  Environment env;
+  env.position_origin_eci_m = origin;
+  const double lat = 36.0 * units::deg, lon = -75.6 * units::deg, t = 7.5, dh = 1e-10;
+  ReadBack out;
+  double previous = 0.0;
+  for (int k = 0; k <= 40; ++k) {
+    const double h = 3048.0 + dh * k;
+    const Vec3<double> state = position_state(env, t, lat, lon, h);
+    Vec3<double> r_eci, r_ecef;
+    Mat3<double> c_ecef_eci;
+    Geodetic<double> position{};
+    place(env, t, state, r_eci, c_ecef_eci, r_ecef, position);
+    out.value_error = std::max(out.value_error, std::abs(position.altitude_m - h));
+    if (k > 0) {
+      out.step_error = std::max(out.step_error, std::abs(position.altitude_m - previous - dh));
+    }
+    previous = position.altitude_m;
+    EXPECT_NEAR(position.latitude_rad, lat, 1e-15);
+  }
+  return out;
+}
+
+TEST(PositionState, TheAltitudeReadBackMovesWithTheAltitudeGiven) {
+  const Vec3<double> near =
+      fixed_from_position(Figure{}, 36.01 * units::deg, -75.61 * units::deg, 3000.0);
+  const ReadBack from_near = altitude_read_back(near);
+  EXPECT_LT(from_near.step_error, 1e-12);
+  EXPECT_LT(from_near.value_error, 1e-10);
+  EXPECT_GT(altitude_read_back(Eigen::Vector3d::Zero()).step_error, 1e-11);
 }
 
 }  // namespace
